@@ -23,7 +23,26 @@ find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 find_library(MATH_LIB m)
+# MPI for `vtolesc sweep` across ranks (CLI only; the library stays MPI-free)
+find_package(MPI COMPONENTS C QUIET)
+option(VTOLESC_MPI "Build the MPI sweep driver (mpirun vtolesc sweep)" ${MPI_C_FOUND})
+if(VTOLESC_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "VTOLESC_MPI=ON but no MPI C library was found")
+endif()
+# git revision recorded in sweep outputs (configure time; "unknown" without git)
+set(VTOLESC_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _ve_git OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _ve_git_rc ERROR_QUIET)
+  if(_ve_git_rc EQUAL 0 AND NOT _ve_git STREQUAL "")
+    set(VTOLESC_GIT_REVISION "${_ve_git}")
+  endif()
+endif()
 
 # ---- library -----------------------------------------------------------------
 set(VTOLESC_SOURCES
@@ -46,7 +65,12 @@ set(VTOLESC_SOURCES
   src/aircraftfile.c
   src/metrics.c
   src/screen.c
+  src/nloptcheck.c
+  src/calibrate.c
+  src/fsutil.c
 )
+list(APPEND VTOLESC_SOURCES src/sweep.c)
+list(APPEND VTOLESC_SOURCES src/sweeprun.c)   # the sweep driver (needs sweep.c)
 
 set(VTOLESC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
     -Wmissing-prototypes -Wno-unused-parameter)
@@ -66,7 +90,7 @@ set(VTOLESC_LINK
   SUNDIALS::cvode_shared SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunnonlinsolfixedpoint_shared SUNDIALS::sunnonlinsolnewton_shared
   SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-  NLopt::nlopt OpenMP::OpenMP_C PkgConfig::YAML PkgConfig::CJSON ${MATH_LIB})
+  NLopt::nlopt OpenMP::OpenMP_C PkgConfig::YAML PkgConfig::CJSON PkgConfig::GSL ${MATH_LIB})
 target_link_libraries(vtolesc_objects PUBLIC ${VTOLESC_LINK})
 
 add_library(vtolesc_shared SHARED $<TARGET_OBJECTS:vtolesc_objects>)
@@ -82,16 +106,27 @@ set_target_properties(vtolesc_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVER
 
 # ---- command-line tool ---------------------------------------------------------
 add_executable(vtolesc src/cli/main.c src/cli/cmd_run.c src/cli/cmd_trim.c
-               src/cli/cmd_screen.c)
+               src/cli/cmd_screen.c src/cli/cmd_sweep.c src/cli/cmd_table.c
+               src/cli/cmd_calibrate.c)
 target_include_directories(vtolesc PRIVATE src/cli)
 target_compile_options(vtolesc PRIVATE ${VTOLESC_WARNINGS})
-target_compile_definitions(vtolesc PRIVATE VTOLESC_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(vtolesc PRIVATE VTOLESC_VERSION="${PROJECT_VERSION}"
+                           VTOLESC_GIT_REVISION="${VTOLESC_GIT_REVISION}")
 target_link_libraries(vtolesc PRIVATE vtolesc_static)
+if(VTOLESC_MPI)
+  target_sources(vtolesc PRIVATE src/cli/sweep_mpi.c)
+  target_compile_definitions(vtolesc PRIVATE VTOLESC_HAVE_MPI=1)
+  target_link_libraries(vtolesc PRIVATE MPI::MPI_C)
+endif()
 
 # ---- benchmarks (not tests) -------------------------------------------------
 add_executable(bench_integrator bench/bench_integrator.c)
 target_compile_options(bench_integrator PRIVATE ${VTOLESC_WARNINGS})
 target_link_libraries(bench_integrator PRIVATE vtolesc_static)
+add_executable(bench_sweep bench/bench_sweep.c)
+target_compile_options(bench_sweep PRIVATE ${VTOLESC_WARNINGS})
+target_compile_definitions(bench_sweep PRIVATE VTOLESC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(bench_sweep PRIVATE vtolesc_static)
 
 install(TARGETS vtolesc vtolesc_shared vtolesc_static)
 install(DIRECTORY include/vtolesc DESTINATION include)
@@ -101,7 +136,9 @@ install(DIRECTORY data/ DESTINATION share/vtolesc)
 if(VTOLESC_BUILD_TESTS)
   enable_testing()
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
-  set(VTOLESC_TESTS atmosphere rigidbody integrator bodyfile sim aircraftfile metrics scenario screen aircraft)
+  set(VTOLESC_TESTS atmosphere rigidbody integrator bodyfile sim aircraftfile metrics scenario screen aircraft adjust calibration)
+  list(APPEND VTOLESC_TESTS sweep)
+  list(APPEND VTOLESC_TESTS sweeprun)
   foreach(name ${VTOLESC_TESTS})
     add_executable(test_${name} tests/test_${name}.c)
     target_include_directories(test_${name} PRIVATE tests src)
@@ -114,4 +151,9 @@ if(VTOLESC_BUILD_TESTS)
   endforeach()
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli.sh
            $<TARGET_FILE:vtolesc> ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_sweep_cli.sh
+           $<TARGET_FILE:vtolesc> ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME analysis COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_analysis.sh
+           $<TARGET_FILE:vtolesc> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(analysis PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

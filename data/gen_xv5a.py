@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""gen_xv5a.py -- reproducible generator of data/xv5a.yaml, the aircraft data of the
+"""gen_xv5a.py -- reproducible generator of data/xv5a-reconstructed.yaml, the aircraft data of the
 hypothetical lift-fan VTOL fighter of AFFDL-TR-70-1 (XV-5A based, Appendix I).
 
 The report prints its coefficient curves (Figs 55-92) only as captions. Every table here
@@ -11,7 +11,7 @@ of each group is in docs/data-provenance.md; the consuming equations are those o
 docs/aircraft-model.md.
 
 Usage (Debian python3 + numpy, nothing else):
-    /usr/bin/python3 data/gen_xv5a.py            # writes data/xv5a.yaml
+    /usr/bin/python3 data/gen_xv5a.py            # writes data/xv5a-reconstructed.yaml
     /usr/bin/python3 data/gen_xv5a.py --check    # also runs the numerical checks
     /usr/bin/python3 data/gen_xv5a.py --stdout   # YAML to stdout instead
 Output is deterministic (fixed breakpoints, closed-form fits, fixed number format).
@@ -86,6 +86,9 @@ P = dict(
     # --- tail / downwash ---
     eta_t=0.95, keta2=0.30, eps_hover=0.15, eps_conv=0.004, deps=0.334,
     tail_cl_max=1.1,      # end of the tail's linear C_L range (AR 3.7 all-moving T-tail)
+    cn_max_mach=(0.4, 0.9),  # wing C_N,max falls between these Mach numbers ...
+    cn_max_factor=0.75,      # ... to this fraction of its low-speed value (thin wings:
+                             # C_L,max ~1.3 -> ~1.0 at M 0.9; calibrated, docs/calibration.md)
     # --- lateral (per S_w, b), Rq = 1 ---
     Cy_beta=-0.72, Cy_beta_off=-0.22, Cn_beta=0.165, Cn_beta_off=-0.13,
     Cl_beta0=-0.090, Cl_beta_off=-0.015, Cl_beta_b1=-0.25, Cl_beta_b2=0.30,
@@ -657,8 +660,12 @@ def build():
         lift_slope_factor=dict(mach=list(MACH), values=klift),
         cd0_increment=dict(mach=list(MACH), values=dcd0),
         cm_alpha_increment=dict(mach=list(MACH), values=dcma),
+        cn_max_mach_lo=P['cn_max_mach'][0], cn_max_mach_hi=P['cn_max_mach'][1],
+        cn_max_factor_hi=P['cn_max_factor'],
         note='DATCOM subsonic, transonic peak, 4/sqrt(M^2-1) supersonic; wave drag; '
-             'a.c. aft 0.20 c supersonic')
+             'a.c. aft 0.20 c supersonic; wing C_N,max falls from M 0.4 to M 0.9 '
+             '(thin-wing C_L,max ~1.3 low speed, ~1.0 at M 0.9; calibrated, '
+             'docs/calibration.md)')
     # failure data (Section IV): the loss fractions are the report's; the wing-half and
     # tail masses/inertias are component estimates (see docs/data-provenance.md)
     wh, tl = wing_half_and_tail()
@@ -737,8 +744,10 @@ def emit_nested(v, indent, out):
 
 
 HEADER = """\
-# data/xv5a.yaml -- GENERATED FILE, do not edit by hand.
+# data/xv5a-reconstructed.yaml -- GENERATED FILE, do not edit by hand.
 # Regenerate:   /usr/bin/python3 data/gen_xv5a.py          (writes this file)
+# The default aircraft, data/xv5a.yaml, is this file plus the calibration overlay written
+# by `vtolesc calibrate sweeps/calibration/xv5a.yaml` (docs/calibration.md).
 # Check:        /usr/bin/python3 data/gen_xv5a.py --check  (trims and physics checks)
 # Aircraft data of the hypothetical lift-fan VTOL fighter of AFFDL-TR-70-1 (XV-5A based).
 # Geometry, mass and constants: report Sections XI and XIII. Coefficient curves (the
@@ -892,10 +901,19 @@ class Model:
         f = d['fan']
         Sw, AF, DF = g['wing_area_ft2'], g['fan_area_ft2'], g['fan_diameter_ft']
         cbar = g['mac_ft']
+        mc = d['mach']
+        if mach <= mc['cn_max_mach_lo']:
+            fcn = 1.0
+        elif mach >= mc['cn_max_mach_hi']:
+            fcn = mc['cn_max_factor_hi']
+        else:
+            fcn = 1.0 + (mach - mc['cn_max_mach_lo']) / (mc['cn_max_mach_hi'] - mc['cn_max_mach_lo']) \
+                * (mc['cn_max_factor_hi'] - 1.0)
+        ka = max(-math.pi / 2, min(math.pi / 2, kM / fcn * al))   # as aircraft.c: f T(k a / f)
         CX = (p2(f['cx0'], rq) + rqquad(f['dcx_vector'], rq, bv) + rqquad(f['dcx_stagger'], rq, bs)
-              + kM * t3(f['cx_alpha'], bv, rq, al) - rq * dcd0 * Sw / AF)
+              + fcn * t3(f['cx_alpha'], bv, rq, ka) - rq * dcd0 * Sw / AF)
         CN = (p2(f['cn0'], rq) + rqquad(f['dcn_vector'], rq, bv) + rqquad(f['dcn_stagger'], rq, bs)
-              + kM * t3(f['cn_alpha'], bv, rq, al))
+              + fcn * t3(f['cn_alpha'], bv, rq, ka))
         CM = (p2(f['cm0'], rq) + rqquad(f['dcm_vector'], rq, bv) + rqquad(f['dcm_stagger'], rq, bs)
               + t2(f['cm_alpha'], rq, al) + rq * dcma * al * Sw * cbar / (AF * DF))
         wq = mods.get('wing_q_factor', 1.0)
@@ -1499,7 +1517,7 @@ def main():
     ap.add_argument('--check', action='store_true', help='run the numerical checks')
     ap.add_argument('--stdout', action='store_true', help='write YAML to stdout')
     ap.add_argument('--out', default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                  'xv5a.yaml'))
+                                                  'xv5a-reconstructed.yaml'))
     args = ap.parse_args()
     d = calibrate()
     text = to_yaml(d)

@@ -65,6 +65,12 @@ HEADER = """# {title}
 """
 
 
+# The report's runs went on past the 9 g ultimate load (its 600 kt stabilator case
+# reaches pitch 90 deg at 1.4 s): that case keeps integrating (stop_load_g 0); the others
+# use the default break-up stop (30 g at the c.g.), which ends the tail-loss divergence.
+NO_STOP = {"600kt-stabilator-hardover"}
+
+
 def write(outdir, stem, title, kt, alt, n, beta, failures, duration):
     path = os.path.join(outdir, stem + ".yaml")
     section, _, rest = title.partition(" ")
@@ -79,6 +85,8 @@ def write(outdir, stem, title, kt, alt, n, beta, failures, duration):
         f.write(f"duration_s: {duration:g}\n")
         f.write("critical_times_s: [0.15, 0.3, 0.5]\n")
         f.write("load_limit_g: 9.0\n")
+        if stem in NO_STOP:
+            f.write("stop_load_g: 0   # the report's run continued past break-up\n")
         f.write("output_interval_s: 0.01\n")
     return path
 

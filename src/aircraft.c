@@ -54,6 +54,26 @@ static double limit_angle(double a, double amax)
     return clampd(a, -amax, amax);
 }
 
+/* The wing halves' C_N,max factor at Mach number mach (vtolesc/aircraft.h). */
+static double cn_max_factor(const ve_ac_mach *mc, double mach)
+{
+    if (mach <= mc->cn_max_mach_lo)
+        return 1.0;
+    if (mach >= mc->cn_max_mach_hi)
+        return mc->cn_max_factor_hi;
+    const double s = (mach - mc->cn_max_mach_lo) / (mc->cn_max_mach_hi - mc->cn_max_mach_lo);
+    return 1.0 + s * (mc->cn_max_factor_hi - 1.0);
+}
+
+/* k_M alpha kept inside the tables' +-pi/2 (beyond it the flow is reversed and the
+ * tables clamp anyway). */
+static double mach_angle(double k_m, double a)
+{
+    const double half_pi = 1.57079632679489661923;
+    const double ka = k_m * a;
+    return ka > half_pi ? half_pi : ka < -half_pi ? -half_pi : ka;
+}
+
 /* ---- propulsion: fan slipstream q from power (Section IX) ----------------------
  * P = A sqrt(2/rho) cp0 qs^(3/2) R(qa/qs). Solve g(x) = ln(qs^(3/2) R) - ln(P/(A sqrt(2/rho)
  * cp0)) = 0 for x = ln qs by Newton with a numerical derivative and bisection
@@ -76,9 +96,11 @@ static double solve_qs(double power, double area, double rho, double cp0, double
     double lo = log(qa > 1e-12 ? qa : 1e-12);
     double hi = log(qa + 4.0 * qs_static + 1.0);
 #define GFUN(x) (1.5 * (x) + log(fmax(ratio(ctx, qa / exp(x)), 1e-300)) - target)
-    double glo = GFUN(lo), ghi = GFUN(hi);
-    if (glo >= 0.0) /* power too small to raise q above ambient */
+    /* g(lo) >= 0, i.e. qa^1.5 R(1) >= P/k: the power cannot raise q above ambient
+     * (tested without logarithms: this is the hot path of every model evaluation) */
+    if (qa > 1e-12 && qa * sqrt(qa) * ratio(ctx, 1.0) >= power / k)
         return qa;
+    double ghi = GFUN(hi);
     for (int grow = 0; ghi < 0.0 && grow < 60; ++grow) {
         hi += 1.0;
         ghi = GFUN(hi);
@@ -88,6 +110,9 @@ static double solve_qs(double power, double area, double rho, double cp0, double
     double x = (guess && *guess > 0.0) ? log(*guess) : log(qa + qs_static);
     if (!(x > lo && x < hi))
         x = 0.5 * (lo + hi);
+    /* Newton with a forward-difference slope (g is smooth and monotone in x; the slope's
+     * O(h) error only makes the last step linear at rate ~1e-7), safeguarded by
+     * bisection of the bracket [lo, hi] */
     for (int it = 0; it < 100; ++it) {
         ++*iters;
         const double g = GFUN(x);
@@ -95,8 +120,10 @@ static double solve_qs(double power, double area, double rho, double cp0, double
             lo = x;
         else
             hi = x;
+        if (fabs(g) <= 4e-16 * (1.0 + fabs(target)))
+            break;   /* converged to rounding: no slope needed (the warm-started case) */
         const double h = 1e-7 * (1.0 + fabs(x));
-        const double dg = (GFUN(x + h) - GFUN(x - h)) / (2.0 * h);
+        const double dg = (GFUN(x + h) - g) / h;
         double xn = (dg > 0.0) ? x - g / dg : 0.5 * (lo + hi);
         if (!(xn > lo && xn < hi))
             xn = 0.5 * (lo + hi);
@@ -164,6 +191,11 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
     alpha_s[VE_RIGHT] = limit_angle(atan2(w + p * yf, u - r * yf), lim->alpha_max_rad);
     alpha_s[VE_LEFT] = limit_angle(atan2(w - p * yf, u + r * yf), lim->alpha_max_rad);
     const double alpha_nf = limit_angle(atan2(w - xnf * q, u), lim->alpha_max_rad);
+    /* the same without the roll-rate term: the wing-body roll damping is C_lp (Section
+     * XIII), so the conventional share of the alpha parts must not damp roll again */
+    double alpha_s0[2];
+    alpha_s0[VE_RIGHT] = limit_angle(atan2(w, u - r * yf), lim->alpha_max_rad);
+    alpha_s0[VE_LEFT] = limit_angle(atan2(w, u + r * yf), lim->alpha_max_rad);
 
     /* 3. mass properties */
     const ve_ac_mass *ms = &d->mass;
@@ -226,14 +258,26 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
     const double rq_lat = qs_av > 0.0 ? qa / qs_av : 1.0;
     const double tcnf = qsnf > 0.0 ? t00nf / (gm->nose_fan_area_ft2 * qsnf) : 0.0;
     const double rqnf = 1.0 - tcnf;
+    /* The POF fades say how far the flight condition is from hover: they are read at the
+     * Tc^s of the fans still producing thrust (weighted by their thrust factor; with both
+     * fans alike this is the report's average Tc^s exactly). The wing-fan momentum terms
+     * are proportional to the fans' mass flow, so they scale with the operating share
+     * w_op = mean thrust factor: losing one fan halves them instead of switching every
+     * hover term off (docs/aircraft-model.md, "POF with one fan lost"). */
+    const double f_r = md->fan_thrust_factor[VE_RIGHT] > 0.0 ? md->fan_thrust_factor[VE_RIGHT] : 0.0;
+    const double f_l = md->fan_thrust_factor[VE_LEFT] > 0.0 ? md->fan_thrust_factor[VE_LEFT] : 0.0;
+    const double w_op = 0.5 * (f_r + f_l);
+    const double tc_op = f_r + f_l > 0.0 ? (f_r * tc[VE_RIGHT] + f_l * tc[VE_LEFT]) / (f_r + f_l)
+                                         : 0.0;
     double pof1;
-    if (tc_av > lim->tc_fade_hi)
+    if (tc_op > lim->tc_fade_hi)
         pof1 = 1.0;
-    else if (tc_av > lim->tc_fade_lo)
-        pof1 = (tc_av - lim->tc_fade_lo) / (lim->tc_fade_hi - lim->tc_fade_lo);
+    else if (tc_op > lim->tc_fade_lo)
+        pof1 = (tc_op - lim->tc_fade_lo) / (lim->tc_fade_hi - lim->tc_fade_lo);
     else
         pof1 = 0.0;
-    const double pof2 = tc_av > lim->tc_fade_hi ? (1.0 - tc_av) / (1.0 - lim->tc_fade_hi) : pof1;
+    const double pof2 = tc_op > lim->tc_fade_hi ? (1.0 - tc_op) / (1.0 - lim->tc_fade_hi) : pof1;
+    const double pofw = pof1 * w_op;   /* wing-fan momentum terms */
 
     /* 6. aerodynamics */
     const ve_ac_fan_side *fs = &d->fan;
@@ -241,15 +285,27 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
                            ? ve_table1_eval(&d->mach.lift_slope_factor, mach)
                            : 1.0;
     const double dcd0_m = ve_table1_eval(&d->mach.cd0_increment, mach);
+    const double f_cn = cn_max_factor(&d->mach, mach);
     const double dcma_m = ve_table1_eval(&d->mach.cm_alpha_increment, mach);
     const double sw = gm->wing_area_ft2, bw = gm->span_ft, cb = gm->mac_ft;
     double fx = 0.0, fy = 0.0, fz = 0.0, l = 0.0, m = 0.0, n = 0.0;
     double cn_side[2], cx_side[2], cna_side[2], cxa_side[2], qsw[2];
+    double dcna_p[2] = {0.0, 0.0}, dcxa_p[2] = {0.0, 0.0};  /* roll-rate parts (see l, n) */
     for (int s = 0; s < 2; ++s) {
         const double bv = c->vector_rad[s], bs = c->stagger_rad[s], a = alpha_s[s];
         const double rqs = rq[s];
-        cxa_side[s] = k_m * ve_table3_eval(&fs->cx_alpha, bv, rqs, a);
-        cna_side[s] = k_m * ve_table3_eval(&fs->cn_alpha, bv, rqs, a);
+        /* Compressibility raises the lift slope by k_M but not the maximum normal force:
+         * the alpha tables are read at the Mach-scaled angle k_M alpha (linear range:
+         * slope x k_M; the stall comes k_M times earlier at the same C_N,max), as the
+         * tail's stall angle C_Lmax/(k_M C_Lalpha_t) below. */
+        const double ka = mach_angle(k_m / f_cn, a);
+        cxa_side[s] = f_cn * ve_table3_eval(&fs->cx_alpha, bv, rqs, ka);
+        cna_side[s] = f_cn * ve_table3_eval(&fs->cn_alpha, bv, rqs, ka);
+        if (p != 0.0) {
+            const double ka0 = mach_angle(k_m / f_cn, alpha_s0[s]);
+            dcxa_p[s] = cxa_side[s] - f_cn * ve_table3_eval(&fs->cx_alpha, bv, rqs, ka0);
+            dcna_p[s] = cna_side[s] - f_cn * ve_table3_eval(&fs->cn_alpha, bv, rqs, ka0);
+        }
         cx_side[s] = ve_poly2_eval(&fs->cx0, rqs) + ve_rq_quad_eval(&fs->dcx_vector, rqs, bv) +
                      ve_rq_quad_eval(&fs->dcx_stagger, rqs, bs) + cxa_side[s] -
                      rqs * dcd0_m * sw / gm->fan_area_ft2;
@@ -271,6 +327,17 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
          (qsw[VE_LEFT] * cna_side[VE_LEFT] - qsw[VE_RIGHT] * cna_side[VE_RIGHT]);
     n -= pof1 * yf * half_area *
          (qsw[VE_LEFT] * cxa_side[VE_LEFT] - qsw[VE_RIGHT] * cxa_side[VE_RIGHT]);
+    /* Roll damping is counted once: away from hover (1 - POF1) the roll-rate part of the
+     * alpha increments is removed with the conventional share Rq_s of each side (q_s Rq_s
+     * = q_a: the ambient-q wing-body aerodynamics, whose roll damping is C_lp and yaw due
+     * to roll C_np below); the fan share (Tc_s) keeps its response to the hub's vertical
+     * velocity p Y_F. (docs/aircraft-model.md, "Roll damping counted once".) */
+    l -= (1.0 - pof1) * yf * half_area *
+         (qsw[VE_LEFT] * rq[VE_LEFT] * dcna_p[VE_LEFT] -
+          qsw[VE_RIGHT] * rq[VE_RIGHT] * dcna_p[VE_RIGHT]);
+    n -= (1.0 - pof1) * yf * half_area *
+         (qsw[VE_LEFT] * rq[VE_LEFT] * dcxa_p[VE_LEFT] -
+          qsw[VE_RIGHT] * rq[VE_RIGHT] * dcxa_p[VE_RIGHT]);
 
     /* nose fan */
     const ve_ac_nose_fan *nf = &d->nose;
@@ -329,25 +396,28 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
 
     fy += qs_av * sw * cyb * beta + qa * sw * (lt->cy_delta_r * dr + lt->cy_delta_a * da) +
           rv4 * sw * bw * lt->cy_r * r +
-          pof1 * (hv->dy_dv * v + hv->dy_dr * r - 0.5 * rho * vt * hv->side_drag_area_ft2 * v);
-    l += qs_av * sw * bw * clb * beta + rv4 * sw * bw * bw * (lt->cl_p * p + lt->cl_r * r) +
+          pofw * (hv->dy_dv * v + hv->dy_dr * r - 0.5 * rho * vt * hv->side_drag_area_ft2 * v);
+    /* C_lp is the two wing halves' damping: a lost half takes its share (IV.2.d) */
+    const double w_wing = 0.5 * (md->wing_q_factor[VE_RIGHT] + md->wing_q_factor[VE_LEFT]);
+    l += qs_av * sw * bw * clb * beta +
+         rv4 * sw * bw * bw * (lt->cl_p * w_wing * p + lt->cl_r * r) +
          qa * sw * bw * (lt->cl_delta_a * da + lt->cl_delta_r * dr) +
-         pof1 * (hv->dl_dv * v + hv->dl_dp * p);
+         pofw * (hv->dl_dv * v + hv->dl_dp * p);
     /* C_m beta is an aerodynamic coupling: ambient q (with the slipstream q a hover
      * drift of 0.1 ft/s would give beta = 90 deg and a large pitching moment) */
     m += qa * sw * cb * lt->cm_beta * fabs(beta) + rv4 * sw * cb * cb * cmq * q +
-         pof1 * hv->dm_du * u;
+         pofw * hv->dm_du * u;
     /* nose-fan jet momentum damping in pitch, as in yaw: -mdot_NF X_NF^2 q (the report's
      * hover 1/tau_q of Table II) */
     m += hv->dnyaw_nf_dx2r * xnf * xnf * q * (t00nf > 0.0 ? pof1 : 0.0);
     n += qs_av * sw * bw * cnb * beta + qa * sw * bw * (cnda * da + lt->cn_delta_r * dr) +
          rv4 * sw * bw * bw * (cnr * r + lt->cn_p * p) +
-         pof1 * (hv->dnyaw_dv * v + hv->dnyaw_dqv * 0.5 * rho * vt * v + hv->dnyaw_dr * r) +
+         pofw * (hv->dnyaw_dv * v + hv->dnyaw_dqv * 0.5 * rho * vt * v + hv->dnyaw_dr * r) +
          hv->dnyaw_nf_dx2r * xnf * xnf * r * (t00nf > 0.0 ? 1.0 : 0.0);
     const double uv = sqrt(u * u + v * v);
     fz += -rv4 * sw * cb * lt->cl_q * q -
-          pof1 * (hv->dn_du * fabs(u) + hv->dn_dv * fabs(v)) +
-          (uv > 0.0 ? pof2 * qs_av * gm->fan_area_ft2 * hv->dcn_pof2 * fabs(v) / uv : 0.0);
+          pofw * (hv->dn_du * fabs(u) + hv->dn_dv * fabs(v)) +
+          (uv > 0.0 ? pof2 * w_op * qs_av * gm->fan_area_ft2 * hv->dcn_pof2 * fabs(v) / uv : 0.0);
 
     /* jet thrust at incidence i_e */
     const double ie = gm->engine_incidence_rad;

@@ -35,17 +35,23 @@
 
 /* Event functions, in ve_sim order. */
 enum {
-    EV_BANK90 = 0, EV_BANK180, EV_BANK270, EV_PITCH90, EV_PITCH180, EV_A33, EV_NZ, EV_N
+    EV_BANK90 = 0, EV_BANK180, EV_BANK270, EV_PITCH90, EV_PITCH180, EV_A33, EV_NZ,
+    EV_STOP, EV_N
 };
-static const int ev_dir[EV_N] = {+1, +1, +1, +1, +1, 0, +1};
+static const int ev_dir[EV_N] = {+1, +1, +1, +1, +1, 0, +1, +1};
 
 typedef struct run_ctx {
     ve_metrics *m;
     double limit_g;
+    double stop_g;         /* 0: no break-up stop */
+    int stop_hit;          /* the break-up event fired: end the run */
     int in_win;            /* a33 < 0 since the last window start */
     int pending;           /* a33 was exactly 0 at tz: sign decided later */
     double tz;
     double f_prev[6];      /* |n| per channel at the start of the next step */
+    double f_back[6];      /* ... at the start of the last step (if have_back) */
+    double t_back;         /* that start */
+    int have_back;
     ve_sample end;         /* sample at the end of the last step */
     int have_end;
     ve_error hook_err;     /* why the step hook stopped the run */
@@ -62,6 +68,7 @@ void ve_metrics_config_init(ve_metrics_config *cfg)
     cfg->crit_s[1] = 0.3;
     cfg->crit_s[2] = 0.5;
     cfg->load_limit_g = 9.0;
+    cfg->stop_load_g = 0.0;
 }
 
 int ve_metrics_config_check(const ve_metrics_config *cfg, ve_error *err)
@@ -91,6 +98,12 @@ int ve_metrics_config_check(const ve_metrics_config *cfg, ve_error *err)
         return ve_error_set(err, VE_ERR_RANGE,
                             "metrics: load_limit_g must be a finite number > 0 (got %g)",
                             cfg->load_limit_g);
+    if (!isfinite(cfg->stop_load_g) || cfg->stop_load_g < 0.0 ||
+        (cfg->stop_load_g > 0.0 && !(cfg->stop_load_g > cfg->load_limit_g)))
+        return ve_error_set(err, VE_ERR_RANGE,
+                            "metrics: stop_load_g must be 0 (no stop) or a finite number "
+                            "above load_limit_g = %g (got %g)", cfg->load_limit_g,
+                            cfg->stop_load_g);
     return VE_OK;
 }
 
@@ -119,6 +132,7 @@ void ve_metrics_clear(ve_metrics *m)
         a->t_s = a->altitude_change_ft = a->climb_rate_fps = NAN;
         a->pitch_deg = a->pitch_rate_rad_s = a->bank_deg = a->roll_rate_rad_s = NAN;
         a->yaw_deg = a->yaw_rate_rad_s = a->airspeed_kt = NAN;
+        a->nz_g = a->ncp_z_g = a->ncp_y_g = a->tilt_deg = NAN;
     }
     m->t_end_s = NAN;
 }
@@ -142,6 +156,13 @@ static double cont_pitch(const ve_sample *s)
     return base + 2.0 * MET_PI * nearbyint((s->euler_cont_rad[1] - base) / (2.0 * MET_PI));
 }
 
+/* |n| at the c.g. (the break-up test): magnitude of the load-factor vector. */
+static double load_magnitude(const ve_sample *s)
+{
+    const double *n = s->n_cg_g;
+    return sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
 static int met_events(const ve_sample *s, double *g, void *user)
 {
     const run_ctx *c = (const run_ctx *)user;
@@ -153,6 +174,7 @@ static int met_events(const ve_sample *s, double *g, void *user)
     g[EV_PITCH180] = pitch - MET_PI;
     g[EV_A33] = s->dcm[8];
     g[EV_NZ] = fabs(s->n_cg_g[2]) - c->limit_g;
+    g[EV_STOP] = c->stop_g > 0.0 ? load_magnitude(s) - c->stop_g : -1.0;
     return 0;
 }
 
@@ -319,15 +341,42 @@ static int peak_refine(ve_sim *sim, run_ctx *c, int k, double a, double b)
 /* After every accepted internal step [t0, t1]: samples at the midpoint and the end;
  * a quadratic through |n| at t0, tm, t1 says whether the step may hold an interior
  * maximum above the running one, and only then the golden-section search runs. */
+/* Whether channel k may hold an interior maximum in [t0, t1] above its running peak
+ * (the end sample already counted): the parabola through the last three step ends
+ * (t_back, t0, t1). Only a concave parabola with its vertex inside the last two steps
+ * predicts one, and then its value plus a margin of the parabola's own curvature term
+ * is compared with the peak. Without history (after a start or restart): always. */
+static int may_peak(const run_ctx *c, int k, double t0, double t1, double f0, double f1)
+{
+    if (!c->have_back || !(t0 > c->t_back))
+        return 1;
+    const double ta = c->t_back, fa = c->f_back[k];
+    const double d1 = (f0 - fa) / (t0 - ta), d2 = (f1 - f0) / (t1 - t0);
+    const double a2 = (d2 - d1) / (t1 - ta);          /* second divided difference */
+    if (!(a2 < 0.0))
+        return 0;    /* convex or straight: the maximum over the step is at an end */
+    /* p(t) = f1 + d2 (t - t1) + a2 (t - t1)(t - t0): vertex where p' = 0 */
+    const double tv = 0.5 * (t0 + t1) - d2 / (2.0 * a2);
+    /* a vertex in the previous step counts too: three points place it only to within a
+     * step, and that step's dense output is gone, so the maximum is sought in this one */
+    if (!(tv > ta && tv < t1))
+        return 0;
+    const double top = f1 + d2 * (tv - t1) + a2 * (tv - t1) * (tv - t0);
+    const double h = t1 - t0, margin = -a2 * h * h;
+    const double pk = fabs(peak_of(c->m, k)->value);
+    return top + margin > pk + PEAK_SIGNIF * fmax(pk, 1.0);
+}
+
+/* After every accepted internal step [t0, t1]: a sample at the end, and — only where the
+ * last three step ends leave room for an interior maximum above a running peak — one at
+ * the midpoint; a quadratic through |n| at t0, tm, t1 then says whether the step may
+ * hold a maximum above the running one, and only then the golden-section search runs. */
 static int met_step(ve_sim *sim, double t0, double t1, void *user)
 {
     run_ctx *c = (run_ctx *)user;
     if (!(t1 > t0))
         return 0;
-    const double tm = 0.5 * (t0 + t1);
-    ve_sample sm;
-    if (ve_sim_sample_at(sim, tm, &sm, &c->hook_err) != VE_OK ||
-        ve_sim_sample_at(sim, t1, &c->end, &c->hook_err) != VE_OK) {
+    if (ve_sim_sample_at(sim, t1, &c->end, &c->hook_err) != VE_OK) {
         c->have_end = 0;
         return 1;
     }
@@ -336,11 +385,32 @@ static int met_step(ve_sim *sim, double t0, double t1, void *user)
         c->pending = 0;
         win_set(c, c->tz, c->end.dcm[8]);
     }
-    peak_update(c->m, &sm);
-    peak_update(c->m, &c->end);
+    double f0s[6], f1s[6];
+    int need_mid = 0;
     for (int k = 0; k < 6; ++k) {
-        const double f0 = c->f_prev[k], fm = fabs(chan(&sm, k)), f1 = fabs(chan(&c->end, k));
-        c->f_prev[k] = f1;
+        f0s[k] = c->f_prev[k];
+        f1s[k] = fabs(chan(&c->end, k));
+    }
+    peak_update(c->m, &c->end);
+    for (int k = 0; k < 6 && !need_mid; ++k)
+        need_mid = may_peak(c, k, t0, t1, f0s[k], f1s[k]);
+    for (int k = 0; k < 6; ++k) {
+        c->f_back[k] = f0s[k];
+        c->f_prev[k] = f1s[k];
+    }
+    c->t_back = t0;
+    c->have_back = 1;
+    if (!need_mid)
+        return 0;
+    const double tm = 0.5 * (t0 + t1);
+    ve_sample sm;
+    if (ve_sim_sample_at(sim, tm, &sm, &c->hook_err) != VE_OK) {
+        c->have_end = 0;
+        return 1;
+    }
+    peak_update(c->m, &sm);
+    for (int k = 0; k < 6; ++k) {
+        const double f0 = f0s[k], fm = fabs(chan(&sm, k)), f1 = f1s[k];
         const double qa = 0.5 * (f0 + f1) - fm, qb = 0.5 * (f1 - f0); /* fm + qb s + qa s^2 */
         if (!(qa < 0.0))
             continue;
@@ -372,12 +442,13 @@ static int seg_begin(ve_sim *sim, run_ctx *c, ve_error *err)
     double g[EV_N];
     met_events(&s, g, c);
     for (int i = 0; i < EV_N; ++i)
-        if (i != EV_A33 && g[i] >= 0.0)
+        if (i != EV_A33 && i != EV_STOP && g[i] >= 0.0)
             reach(c, i, &s);
     win_at(c, s.t_s, g[EV_A33]);
     peak_update(c->m, &s);
     for (int k = 0; k < 6; ++k)
         c->f_prev[k] = fabs(chan(&s, k));
+    c->have_back = 0;   /* a restart: no step history across the discontinuity */
     c->have_end = 0;
     return VE_OK;
 }
@@ -395,10 +466,12 @@ static int on_root(ve_sim *sim, run_ctx *c, ve_error *err)
         s = &now;
     }
     for (int i = 0; i < EV_N; ++i)
-        if (i != EV_A33 && info[i] != 0)
+        if (i != EV_A33 && i != EV_STOP && info[i] != 0)
             reach(c, i, s);
     if (info[EV_A33] != 0)
         win_at(c, s->t_s, s->dcm[8]);
+    if (info[EV_STOP] != 0)
+        c->stop_hit = 1;
     return VE_OK;
 }
 
@@ -419,6 +492,10 @@ static int record_at(ve_sim *sim, ve_metrics *m, int k, double h0, ve_error *err
     a->pitch_rate_rad_s = s.x[VE_X_Q];
     a->yaw_rate_rad_s = s.x[VE_X_R];
     a->airspeed_kt = s.airspeed_fps / VE_FPS_PER_KT;
+    a->nz_g = s.n_cg_g[2];
+    a->ncp_z_g = s.n_point_g[2];
+    a->ncp_y_g = s.n_point_g[1];
+    a->tilt_deg = acos(fmax(-1.0, fmin(1.0, s.dcm[8]))) * R2D;
     return VE_OK;
 }
 
@@ -481,6 +558,7 @@ int ve_metrics_run(ve_sim *sim, const double x0[VE_NSTATE], const ve_metrics_con
     memset(&c, 0, sizeof c);
     c.m = out;
     c.limit_g = cfg->load_limit_g;
+    c.stop_g = cfg->stop_load_g;
     const double T = cfg->duration_s;
     int nb = 0; /* breaks before the end */
     while (nb < nbreaks && break_times[nb] < T)
@@ -517,6 +595,10 @@ int ve_metrics_run(ve_sim *sim, const double x0[VE_NSTATE], const ve_metrics_con
         if (rc == VE_ROOT) {
             if ((rc = on_root(sim, &c, err)) != VE_OK)
                 goto done;
+            if (c.stop_hit) {
+                out->stopped = 1;
+                break;
+            }
             continue;
         }
         if (rc != VE_OK) {
@@ -543,7 +625,7 @@ done:
         out->t_end_s = ve_sim_time(sim);
         if (c.in_win)
             win_close(&c, out->t_end_s);
-        out->complete = rc == VE_OK;
+        out->complete = rc == VE_OK && !out->stopped;
     }
     /* Leave no pointer to this stack frame behind: no hook, and an integrator restarted
      * without root functions (inert_events only guards a sim whose restart fails). */
@@ -602,7 +684,11 @@ static cJSON *at_json(const ve_metric_at *a)
              add_num(o, "roll_rate_rad_s", a->valid ? a->roll_rate_rad_s : NAN) &&
              add_num(o, "yaw_deg", a->valid ? a->yaw_deg : NAN) &&
              add_num(o, "yaw_rate_rad_s", a->valid ? a->yaw_rate_rad_s : NAN) &&
-             add_num(o, "airspeed_kt", a->valid ? a->airspeed_kt : NAN);
+             add_num(o, "airspeed_kt", a->valid ? a->airspeed_kt : NAN) &&
+             add_num(o, "nz_g", a->valid ? a->nz_g : NAN) &&
+             add_num(o, "ncp_z_g", a->valid ? a->ncp_z_g : NAN) &&
+             add_num(o, "ncp_y_g", a->valid ? a->ncp_y_g : NAN) &&
+             add_num(o, "tilt_deg", a->valid ? a->tilt_deg : NAN);
     if (!ok) {
         cJSON_Delete(o);
         return NULL;
@@ -677,6 +763,7 @@ int ve_metrics_to_json(const ve_metrics *m, const char *status, cJSON **out, ve_
     for (int k = 0; ok && k < m->ncrit; ++k)
         ok = append(at, at_json(&m->at[k]));
     ok = ok && add_num(o, "t_end_s", m->t_end_s);
+    ok = ok && cJSON_AddBoolToObject(o, "stopped_at_breakup", m->stopped) != NULL;
     if (!ok) {
         cJSON_Delete(o);
         return ve_error_set(err, VE_ERR_NOMEM, "metrics JSON: out of memory");
@@ -702,4 +789,123 @@ int ve_metrics_write_json(const ve_metrics *m, const char *status, FILE *f, ve_e
     if (bad)
         return ve_error_set(err, VE_ERR_IO, "metrics JSON: write failed");
     return VE_OK;
+}
+
+/* ---- flat columns -------------------------------------------------------------- */
+
+static const char *const FIXED_NAMES[VE_MET_NFIXED] = {
+    "t_bank90_s", "t_bank180_s", "t_bank270_s", "t_pitch90_s", "t_pitch180_s",
+    "t_earthward_s", "n_earthward_windows", "earthward1_start_s", "earthward1_end_s",
+    "roll_rate_at_bank90_rad_s", "pitch_rate_at_pitch90_rad_s", "t_load_limit_s",
+    "peak_cg_nx_g", "peak_cg_ny_g", "peak_cg_nz_g",
+    "t_peak_cg_nx_s", "t_peak_cg_ny_s", "t_peak_cg_nz_s",
+    "peak_cockpit_nx_g", "peak_cockpit_ny_g", "peak_cockpit_nz_g",
+    "t_peak_cockpit_nx_s", "t_peak_cockpit_ny_s", "t_peak_cockpit_nz_s",
+    "earthward_total_s", "t_end_s",
+    "complete", "stopped_at_breakup", "n_critical_valid"};
+static const char *const AT_NAMES[VE_MET_NAT] = {
+    "altitude_change_ft", "climb_rate_fps", "pitch_deg", "pitch_rate_rad_s", "bank_deg",
+    "roll_rate_rad_s", "yaw_deg", "yaw_rate_rad_s", "airspeed_kt", "nz_g", "ncp_z_g",
+    "ncp_y_g", "tilt_deg"};
+
+int ve_metrics_ncolumns(const ve_metrics_config *cfg)
+{
+    const int nc = cfg ? cfg->ncrit : 0;
+    return VE_MET_NFIXED + VE_MET_NAT * (nc > 0 ? nc : 0);
+}
+
+int ve_metrics_column_name(const ve_metrics_config *cfg, int i, char *buf, size_t size)
+{
+    if (!buf || size == 0 || i < 0 || i >= ve_metrics_ncolumns(cfg))
+        return VE_ERR_ARG;
+    int w;
+    if (i < VE_MET_NFIXED) {
+        w = snprintf(buf, size, "%s", FIXED_NAMES[i]);
+    } else {
+        const int k = (i - VE_MET_NFIXED) / VE_MET_NAT, j = (i - VE_MET_NFIXED) % VE_MET_NAT;
+        w = snprintf(buf, size, "at%g_%s", cfg->crit_s[k], AT_NAMES[j]);
+    }
+    return w >= 0 && (size_t)w < size ? VE_OK : VE_ERR_RANGE;
+}
+
+int ve_metrics_column_find(const ve_metrics_config *cfg, const char *name)
+{
+    char buf[96];
+    const int n = ve_metrics_ncolumns(cfg);
+    for (int i = 0; name && i < n; ++i)
+        if (ve_metrics_column_name(cfg, i, buf, sizeof buf) == VE_OK && strcmp(buf, name) == 0)
+            return i;
+    return -1;
+}
+
+static double flag_value(int reached, double v)
+{
+    return reached ? v : NAN;
+}
+
+double ve_metrics_column(const ve_metrics *m, int i)
+{
+    if (!m || i < 0)
+        return NAN;
+    if (i >= VE_MET_NFIXED) {
+        const int k = (i - VE_MET_NFIXED) / VE_MET_NAT, j = (i - VE_MET_NFIXED) % VE_MET_NAT;
+        if (k >= m->ncrit || !m->at[k].valid)
+            return NAN;
+        const ve_metric_at *a = &m->at[k];
+        const double v[VE_MET_NAT] = {a->altitude_change_ft, a->climb_rate_fps, a->pitch_deg,
+                                      a->pitch_rate_rad_s,   a->bank_deg,       a->roll_rate_rad_s,
+                                      a->yaw_deg,            a->yaw_rate_rad_s, a->airspeed_kt,
+                                      a->nz_g,               a->ncp_z_g,        a->ncp_y_g,
+                                      a->tilt_deg};
+        return v[j];
+    }
+    switch (i) {
+    case 0: case 1: case 2:
+        return flag_value(m->bank_reached[i], m->t_bank_s[i]);
+    case 3: case 4:
+        return flag_value(m->pitch_reached[i - 3], m->t_pitch_s[i - 3]);
+    case 5:
+        return flag_value(m->earthward_reached, m->t_earthward_s);
+    case 6:
+        return (double)m->nwindows;
+    case 7:
+        return m->nwindows > 0 ? m->windows_s[0][0] : NAN;
+    case 8:
+        return m->nwindows > 0 ? m->windows_s[0][1] : NAN;
+    case 9:
+        return flag_value(m->bank_reached[0], m->roll_rate_at_bank90_rad_s);
+    case 10:
+        return flag_value(m->pitch_reached[0], m->pitch_rate_at_pitch90_rad_s);
+    case 11:
+        return flag_value(m->load_limit_reached, m->t_load_limit_s);
+    case 12: case 13: case 14:
+        return m->peak_cg[i - 12].value;
+    case 15: case 16: case 17:
+        return m->peak_cg[i - 15].t_s;
+    case 18: case 19: case 20:
+        return m->peak_cockpit[i - 18].value;
+    case 21: case 22: case 23:
+        return m->peak_cockpit[i - 21].t_s;
+    case 24: {
+        double tot = 0.0;
+        for (int w = 0; w < m->nwindows; ++w)
+            if (isfinite(m->windows_s[w][0]) && isfinite(m->windows_s[w][1]))
+                tot += m->windows_s[w][1] - m->windows_s[w][0];
+        return m->windows_truncated ? NAN : tot;
+    }
+    case 25:
+        return m->t_end_s;
+    case 26:
+        return (double)m->complete;
+    case 27:
+        return (double)m->stopped;
+    case 28: {
+        int n = 0;
+        for (int k = 0; k < m->ncrit; ++k)
+            n += m->at[k].valid;
+        return (double)n;
+    }
+    default:
+        return NAN;
+    }
 }

@@ -13,6 +13,8 @@
 #include <string.h>
 
 #include "vtolesc/timehistory.h"
+#include "aircraftyaml.h"
+#include "scenarioyaml.h"
 #include "solveryaml.h"
 #include "yamldoc.h"
 
@@ -21,7 +23,8 @@
 
 static const char *const TOP_KEYS[] = {"aircraft", "initial", "failures", "duration_s",
                                        "critical_times_s", "load_limit_g",
-                                       "output_interval_s", "solver", "note", NULL};
+                                       "output_interval_s", "solver", "stop_load_g",
+                                       "adjust", "note", NULL};
 static const char *const INITIAL_KEYS[] = {"airspeed_kt", "altitude_ft", "load_factor_g",
                                            "sideslip_deg", "mode", "pitch_deg", "ng_pct",
                                            NULL};
@@ -42,7 +45,10 @@ void ve_scenario_init(ve_scenario *s)
     ve_trim_request_init(&s->initial);
     ve_metrics_config_init(&s->metrics);
     s->output_interval_s = 0.01;
+    s->metrics.stop_load_g = VE_SCN_STOP_LOAD_G;
     ve_solver_options_default(&s->solver);
+    s->solver.rtol = VE_SCN_RTOL;
+    s->solver.atol = VE_SCN_ATOL;
 }
 
 /* direction names per kind; NULL: the kind takes no direction */
@@ -124,14 +130,15 @@ static int read_failure(ve_yd_seq *seq, size_t i, ve_scenario *s, ve_error *err)
     return rc;
 }
 
-static int parse_doc(ve_yd_doc *d, ve_scenario *out, ve_error *err)
+int ve_scenario_read_map(ve_yd_map *rootp, const char *name, ve_scenario *out,
+                         ve_error *err)
 {
     ve_scenario s;
     ve_scenario_init(&s);
-    snprintf(s.name, sizeof s.name, "%s", d->name);
-    ve_yd_map root, im;
-    int rc = ve_yd_root(d, &root, err);
-    if (rc == VE_OK && !ve_yd_has(&root, "initial"))
+    snprintf(s.name, sizeof s.name, "%s", name ? name : "");
+    ve_yd_map root = *rootp, im;
+    int rc = VE_OK;
+    if (!ve_yd_has(&root, "initial"))
         return ve_yd_fail(err, &root, NULL, VE_ERR_PARSE,
                           "initial: required top-level key missing (a scenario file has: "
                           "aircraft, initial, failures, duration_s, ...)");
@@ -202,21 +209,17 @@ static int parse_doc(ve_yd_doc *d, ve_scenario *out, ve_error *err)
     if (rc == VE_OK)
         rc = ve_yd_get_double(&root, "output_interval_s", VE_YD_GT | VE_YD_LE, 0.0,
                               mc->duration_s, &s.output_interval_s, err);
-    if (rc == VE_OK && ve_yd_has(&root, "failures")) {
-        ve_yd_seq fs;
-        rc = ve_yd_get_seq(&root, "failures", 0, &fs, err);
-        const size_t n = rc == VE_OK ? ve_yd_seq_len(&fs) : 0;
-        if (rc == VE_OK && n > VE_MAX_FAILURES)
-            rc = ve_yd_fail(err, &root, "failures", VE_ERR_RANGE,
-                            "%zu failures given, at most %d allowed", n, VE_MAX_FAILURES);
-        for (size_t i = 0; rc == VE_OK && i < n; ++i) {
-            rc = read_failure(&fs, i, &s, err);
-            if (rc == VE_OK && !(s.failures[i].onset_s < mc->duration_s))
-                rc = ve_yd_seq_fail(err, &fs, i, VE_ERR_RANGE,
-                                    "onset_s = %g is not before duration_s = %g",
-                                    s.failures[i].onset_s, mc->duration_s);
-        }
-    }
+    if (rc == VE_OK)
+        rc = ve_yd_get_double(&root, "stop_load_g", VE_YD_GE | VE_YD_LE, 0.0, 1000.0,
+                              &mc->stop_load_g, err);
+    if (rc == VE_OK && mc->stop_load_g > 0.0 && !(mc->stop_load_g > mc->load_limit_g))
+        rc = ve_yd_fail(err, &root, "stop_load_g", VE_ERR_RANGE,
+                        "must be 0 (no break-up stop) or above load_limit_g = %g (got %g)",
+                        mc->load_limit_g, mc->stop_load_g);
+    if (rc == VE_OK)
+        rc = ve_scenario_read_failures(&root, "failures", &s, err);
+    if (rc == VE_OK)
+        rc = ve_scenario_read_adjust(&root, "adjust", &s, err);
     if (rc == VE_OK)
         rc = ve_yd_get_solver(&root, &s.solver, err);
     if (rc == VE_OK)
@@ -226,6 +229,110 @@ static int parse_doc(ve_yd_doc *d, ve_scenario *out, ve_error *err)
     if (rc == VE_OK)
         *out = s;
     return rc;
+}
+
+static int parse_doc(ve_yd_doc *d, ve_scenario *out, ve_error *err)
+{
+    ve_yd_map root;
+    int rc = ve_yd_root(d, &root, err);
+    if (rc == VE_OK)
+        rc = ve_scenario_read_map(&root, d->name, out, err);
+    return rc;
+}
+
+int ve_scenario_read_failures(ve_yd_map *m, const char *key, ve_scenario *s, ve_error *err)
+{
+    if (!ve_yd_has(m, key))
+        return VE_OK;
+    ve_yd_seq fs;
+    int rc = ve_yd_get_seq(m, key, 0, &fs, err);
+    const size_t n = rc == VE_OK ? ve_yd_seq_len(&fs) : 0;
+    if (rc == VE_OK && n > VE_MAX_FAILURES)
+        rc = ve_yd_fail(err, m, key, VE_ERR_RANGE, "%zu failures given, at most %d allowed",
+                        n, VE_MAX_FAILURES);
+    s->nfail = 0;
+    for (size_t i = 0; rc == VE_OK && i < n; ++i) {
+        rc = read_failure(&fs, i, s, err);
+        if (rc == VE_OK && !(s->failures[i].onset_s < s->metrics.duration_s))
+            rc = ve_yd_seq_fail(err, &fs, i, VE_ERR_RANGE,
+                                "onset_s = %g is not before duration_s = %g",
+                                s->failures[i].onset_s, s->metrics.duration_s);
+    }
+    return rc;
+}
+
+int ve_scenario_read_adjust(ve_yd_map *m, const char *key, ve_scenario *s, ve_error *err)
+{
+    int n = 0;
+    int rc = ve_ac_read_adjust_list(m, key, s->adj + s->nadj, VE_SCN_MAX_ADJ - s->nadj, &n,
+                                    err);
+    if (rc == VE_OK)
+        s->nadj += n;
+    return rc;
+}
+
+int ve_scenario_check(const ve_scenario *s, const char *what, ve_error *err)
+{
+    const char *w = what ? what : "scenario";
+    const ve_trim_request *in = &s->initial;
+    if (!(in->airspeed_kt >= 0.0 && in->airspeed_kt <= 2000.0))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.airspeed_kt = %g outside [0, 2000]",
+                            w, in->airspeed_kt);
+    if (!(in->altitude_ft >= 0.0 && in->altitude_ft <= 60000.0))
+        return ve_error_set(err, VE_ERR_RANGE,
+                            "%s: initial.altitude_ft = %g outside [0, 60000]", w,
+                            in->altitude_ft);
+    if (!(in->load_factor_g >= -3.0 && in->load_factor_g <= 12.0))
+        return ve_error_set(err, VE_ERR_RANGE,
+                            "%s: initial.load_factor_g = %g outside [-3, 12]", w,
+                            in->load_factor_g);
+    if (!(fabs(s->sideslip_rad) <= 30.0 * D2R))
+        return ve_error_set(err, VE_ERR_RANGE,
+                            "%s: initial.sideslip_deg = %g outside [-30, 30]", w,
+                            s->sideslip_rad * R2D);
+    if (!(fabs(in->pitch_rad) <= 28.0 * D2R))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.pitch_deg = %g outside [-28, 28]",
+                            w, in->pitch_rad * R2D);
+    if (!(in->ng_pct >= 0.0 && in->ng_pct <= 130.0))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.ng_pct = %g outside [0, 130]", w,
+                            in->ng_pct);
+    if (s->nfail < 0 || s->nfail > VE_MAX_FAILURES || s->nadj < 0 || s->nadj > VE_SCN_MAX_ADJ)
+        return ve_error_set(err, VE_ERR_RANGE, "%s: %d failures, %d adjustments (allowed "
+                            "0..%d, 0..%d)", w, s->nfail, s->nadj, VE_MAX_FAILURES,
+                            VE_SCN_MAX_ADJ);
+    for (int i = 0; i < s->nfail; ++i) {
+        const ve_failure *f = &s->failures[i];
+        if (!(f->onset_s >= 0.0 && f->onset_s < s->metrics.duration_s))
+            return ve_error_set(err, VE_ERR_RANGE,
+                                "%s: failures[%d].onset_s = %g outside [0, duration_s = %g)",
+                                w, i, f->onset_s, s->metrics.duration_s);
+        if (!(f->ramp_s >= 0.0 && f->ramp_s <= 1e6))
+            return ve_error_set(err, VE_ERR_RANGE,
+                                "%s: failures[%d].ramp_s = %g outside [0, 1e6]", w, i,
+                                f->ramp_s);
+        if (!(f->severity >= 0.0 && f->severity <= 1.0))
+            return ve_error_set(err, VE_ERR_RANGE,
+                                "%s: failures[%d].severity = %g outside [0, 1]", w, i,
+                                f->severity);
+        if (!(f->spooldown_s >= 0.0 && f->spooldown_s <= 1e3))
+            return ve_error_set(err, VE_ERR_RANGE,
+                                "%s: failures[%d].spooldown_s = %g outside [0, 1000]", w, i,
+                                f->spooldown_s);
+        if (!(f->loss < 1.0) || isnan(f->loss))
+            return ve_error_set(err, VE_ERR_RANGE,
+                                "%s: failures[%d].aeroelastic_loss = %g outside [0, 1)", w, i,
+                                f->loss);
+        if (f->engines != 1 && f->engines != 2)
+            return ve_error_set(err, VE_ERR_RANGE, "%s: failures[%d].engines = %d (allowed "
+                                "1 or 2)", w, i, f->engines);
+    }
+    if (!(s->output_interval_s > 0.0))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: output_interval_s = %g must be > 0", w,
+                            s->output_interval_s);
+    int rc = ve_metrics_config_check(&s->metrics, err);
+    if (rc != VE_OK)
+        return ve_error_prefix(err, "%s: ", w);
+    return ve_solver_options_check(&s->solver, err);
 }
 
 int ve_scenario_parse(const char *name, const char *text, unsigned long len, ve_scenario *out,
@@ -385,22 +492,79 @@ static int on_break(ve_sim *sim, int index, double t_s, void *user, ve_error *er
     return VE_OK;
 }
 
+struct ve_runner {
+    ve_aircraft_data data;           /* the adjusted copy (scenario.adj) */
+    ve_failure_model fm;
+    ve_trimmer *tr;
+    ve_sim *sim;
+};
+
+ve_runner *ve_runner_create(ve_error *err)
+{
+    ve_runner *r = calloc(1, sizeof *r);
+    if (!r) {
+        ve_error_set(err, VE_ERR_NOMEM, "scenario runner: out of memory");
+        return NULL;
+    }
+    r->tr = ve_trimmer_create(err);
+    r->sim = r->tr ? ve_sim_create(err) : NULL;
+    if (!r->sim) {
+        ve_runner_free(r);
+        return NULL;
+    }
+    return r;
+}
+
+void ve_runner_free(ve_runner *r)
+{
+    if (!r)
+        return;
+    ve_sim_free(r->sim);
+    ve_trimmer_free(r->tr);
+    free(r);
+}
+
 int ve_scenario_run(const ve_scenario *s, const ve_aircraft_data *data, FILE *csv,
                     ve_scenario_result *res, ve_error *err)
 {
     if (!s || !data || !res)
         return ve_error_set(err, VE_ERR_ARG, "scenario run: NULL argument");
+    ve_runner *r = ve_runner_create(err);
+    if (!r) {
+        memset(res, 0, sizeof *res);
+        ve_metrics_clear(&res->metrics);
+        return err && err->status ? err->status : VE_ERR_NOMEM;
+    }
+    int rc = ve_runner_run(r, s, data, csv, res, err);
+    ve_runner_free(r);
+    return rc;
+}
+
+int ve_runner_run(ve_runner *r, const ve_scenario *s, const ve_aircraft_data *data,
+                  FILE *csv, ve_scenario_result *res, ve_error *err)
+{
+    if (!r || !s || !data || !res)
+        return ve_error_set(err, VE_ERR_ARG, "scenario run: NULL argument");
     memset(res, 0, sizeof *res);
     ve_metrics_clear(&res->metrics);
-    ve_failure_model *fm = malloc(sizeof *fm);
-    ve_trimmer *tr = ve_trimmer_create(err);
-    ve_sim *sim = tr ? ve_sim_create(err) : NULL;
-    int rc = (fm && tr && sim) ? VE_OK : (err && err->status ? err->status : VE_ERR_NOMEM);
-    ve_aircraft ac;
-    if (rc == VE_OK) {
-        ve_aircraft_init(&ac, data);
-        rc = ve_trim(tr, &ac, &s->initial, &res->trim, err);
+    ve_failure_model *fm = &r->fm;
+    ve_trimmer *tr = r->tr;
+    ve_sim *sim = r->sim;
+    int rc = VE_OK;
+    if (s->nadj > 0) {
+        ve_error aerr;
+        ve_error_clear(&aerr);
+        r->data = *data;
+        if (ve_aircraft_data_adjust(&r->data, s->adj, s->nadj, &aerr) != VE_OK) {
+            snprintf(res->status, sizeof res->status, "bad_data");
+            snprintf(res->reason, sizeof res->reason, "%.500s", aerr.msg);
+            return VE_OK;
+        }
+        data = &r->data;
     }
+    ve_aircraft ac;
+    ve_aircraft_init(&ac, data);
+    rc = ve_trim(tr, &ac, &s->initial, &res->trim, err);
     if (rc == VE_OK)
         rc = ve_scenario_check_mode(s, res->trim.mode, err);
     if (rc == VE_OK && !res->trim.ok) {
@@ -443,7 +607,13 @@ int ve_scenario_run(const ve_scenario *s, const ve_aircraft_data *data, FILE *cs
             const int r2 = ve_metrics_run(sim, x0, &s->metrics, ctx.times, ctx.nbreaks,
                                           on_break, &ctx, &res->metrics, &rerr);
             if (r2 == VE_OK) {
-                snprintf(res->status, sizeof res->status, "ok");
+                snprintf(res->status, sizeof res->status, "%s",
+                         res->metrics.stopped ? "breakup" : "ok");
+                if (res->metrics.stopped)
+                    snprintf(res->reason, sizeof res->reason,
+                             "|n| at the c.g. reached stop_load_g = %g g at t = %.6g s "
+                             "(structural break-up): the run ends there",
+                             s->metrics.stop_load_g, res->metrics.t_end_s);
             } else if (w.failed) {
                 rc = ve_error_set(err, VE_ERR_IO, "%s", rerr.msg);
             } else {
@@ -452,9 +622,9 @@ int ve_scenario_run(const ve_scenario *s, const ve_aircraft_data *data, FILE *cs
             }
         }
         res->rows = w.rows;
+        /* leave the sim without the writer (it lives on this stack frame) */
+        ve_error oerr;
+        ve_sim_set_output(sim, 0.0, NULL, NULL, &oerr);
     }
-    ve_sim_free(sim);
-    ve_trimmer_free(tr);
-    free(fm);
     return rc;
 }

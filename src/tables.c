@@ -28,13 +28,13 @@ static void locate(const double *x, int n, double v, int *i, double *w)
         *w = 1.0;
         return;
     }
-    int lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-        const int mid = (lo + hi) / 2;
-        if (x[mid] <= v)
-            lo = mid;
-        else
-            hi = mid;
+    /* branch-free binary search for the largest lo in [0, n-2] with x[lo] <= v (the
+     * comparisons compile to conditional moves: no mispredictions in the hot loop) */
+    int lo = 0, len = n - 1;
+    while (len > 1) {
+        const int half = len / 2;
+        lo = x[lo + half] <= v ? lo + half : lo;
+        len -= half;
     }
     *i = lo;
     *w = (v - x[lo]) / (x[lo + 1] - x[lo]);

@@ -6,22 +6,7 @@
 set -u
 BIN=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 SRC=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-
-expect_rc() { # expected-rc description command...
-  local want=$1 what=$2; shift 2
-  "$@" >"$TMP/stdout.txt" 2>"$TMP/stderr.txt"
-  local rc=$?
-  if [ "$rc" -eq "$want" ]; then ok; else bad "$what: exit $rc, wanted $want; stderr: $(head -c 400 "$TMP/stderr.txt")"; fi
-}
-expect_err() { # pattern description
-  if grep -q -- "$1" "$TMP/stderr.txt"; then ok; else bad "$2: stderr lacks '$1': $(head -c 400 "$TMP/stderr.txt")"; fi
-}
+. "$SRC/tests/cli_lib.sh"
 
 expect_rc 0 "top-level --help" "$BIN" --help
 grep -q "run" "$TMP/stdout.txt" && ok || bad "--help lists run"

@@ -160,6 +160,10 @@ typedef struct ve_ac_mach {          /* conventional-flight compressibility */
     ve_table1 lift_slope_factor;     /* multiplies alpha-dependent normal force, tail */
     ve_table1 cd0_increment;         /* wave drag, ref S_w */
     ve_table1 cm_alpha_increment;    /* aerodynamic-centre shift, per rad, ref S_w c-bar */
+    /* maximum normal force of the wing halves vs Mach: factor f = 1 up to cn_max_mach_lo,
+     * linear to cn_max_factor_hi at cn_max_mach_hi, constant beyond; the alpha tables
+     * are read as f T(k_M alpha / f) (slope k_M, maximum f C_N,max) */
+    double cn_max_mach_lo, cn_max_mach_hi, cn_max_factor_hi;
 } ve_ac_mach;
 
 typedef struct ve_ac_limits {
@@ -273,6 +277,47 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
 
 /* Range check of the data (what the loader cannot see key by key). */
 int ve_aircraft_data_check(const ve_aircraft_data *d, ve_error *err);
+
+/* ---- adjustments: calibration overlays and sweep dispersions ------------------------
+ * One definition serves the calibrated data file (an overlay: `base:` + `adjust:`, see
+ * docs/aircraft-data.md), sweep dispersions and the calibration search. A field is named
+ * "group.key" as in the data file ("lateral.cl_p", "mass.weight_lbf", "fan.cn_alpha"), a
+ * single element of a 3-vector as "group.key[i]" (i = 0..2).
+ *   scale   multiplies: a number; every element of a vector; every coefficient of a
+ *           quadratic (the whole curve); every value of a table (not its breakpoints)
+ *   offset  adds: to a number or vector element(s); to y0 of a quadratic; to every value
+ *           of a table
+ *   set     replaces: numbers and vector elements only
+ * After adjusting, each changed field must still satisfy the data file's range for its
+ * key and the whole data ve_aircraft_data_check; a violation is VE_ERR_RANGE naming the
+ * key, the value and the allowed range. */
+typedef enum ve_adjust_op { VE_ADJ_SCALE = 0, VE_ADJ_OFFSET = 1, VE_ADJ_SET = 2 } ve_adjust_op;
+
+typedef struct ve_ac_field_ref {     /* a resolved field name (resolve once, apply often) */
+    int group;                       /* index of the data file's group */
+    int field;                       /* index of the key in its group */
+    int elem;                        /* vector element 0..2, or -1: the whole field */
+} ve_ac_field_ref;
+
+typedef struct ve_ac_adjust {
+    ve_ac_field_ref ref;
+    ve_adjust_op op;
+    double value;
+} ve_ac_adjust;
+
+/* Resolve "group.key" / "group.key[i]"; VE_ERR_ARG with the list of valid keys if
+ * unknown. ve_adjust_op_parse: "scale", "offset", "set". */
+int ve_aircraft_field_lookup(const char *name, ve_ac_field_ref *ref, ve_error *err);
+int ve_adjust_op_parse(const char *name, ve_adjust_op *op);
+const char *ve_adjust_op_name(ve_adjust_op op);
+/* The field's name back ("lateral.cl_p", "geometry.crew_station_ft[2]"). */
+int ve_aircraft_field_name(const ve_ac_field_ref *ref, char *buf, size_t size);
+/* The field's value for a number or vector element (VE_ERR_ARG for shapes). */
+int ve_aircraft_field_get(const ve_aircraft_data *d, const ve_ac_field_ref *ref, double *v);
+/* Apply n adjustments in order, then check. Pure and allocation-free; on error *d is
+ * left partly adjusted (callers adjust a copy). */
+int ve_aircraft_data_adjust(ve_aircraft_data *d, const ve_ac_adjust *adj, int n,
+                            ve_error *err);
 
 /* Load an aircraft data file (YAML, see docs/aircraft-data.md); "default" (or NULL)
  * loads data/xv5a.yaml from the installed/source data directory. */

@@ -40,9 +40,13 @@ typedef struct ve_metrics_config {
     int ncrit;                        /* 0..VE_MET_MAX_CRIT */
     double crit_s[VE_MET_MAX_CRIT];   /* critical times, strictly increasing, in [0, duration] */
     double load_limit_g;              /* |n_z| at the c.g. for t_load_limit_s, > 0 */
+    double stop_load_g;               /* structural break-up: the run ends when |n| (the
+                                       * c.g. load-factor vector) reaches it (root
+                                       * finding); 0 = never; else > load_limit_g */
 } ve_metrics_config;
 
-/* Defaults: 3 s, critical times {0.15, 0.3, 0.5} s, load limit 9 g. */
+/* Defaults: 3 s, critical times {0.15, 0.3, 0.5} s, load limit 9 g, no break-up stop
+ * (scenario files default to stop_load_g 30, see vtolesc/scenario.h). */
 void ve_metrics_config_init(ve_metrics_config *cfg);
 /* Range check with a message naming the field and its allowed range (VE_ERR_ARG for a
  * NULL config, VE_ERR_RANGE for a bad value, NaN included). */
@@ -64,6 +68,9 @@ typedef struct ve_metric_at {
     double bank_deg, roll_rate_rad_s;     /* continuous bank; p */
     double yaw_deg, yaw_rate_rad_s;       /* continuous yaw; r */
     double airspeed_kt;
+    double nz_g, ncp_z_g;             /* normal load factor at the c.g., at the cockpit */
+    double ncp_y_g;                   /* side load factor at the cockpit */
+    double tilt_deg;                  /* ejection tilt (> 90: earthward) */
 } ve_metric_at;
 
 enum { VE_MET_NX = 0, VE_MET_NY = 1, VE_MET_NZ = 2 };
@@ -98,8 +105,11 @@ typedef struct ve_metrics {
     /* One entry per configured critical time, in the configuration's order. */
     int ncrit;
     ve_metric_at at[VE_MET_MAX_CRIT];
-    double t_end_s;                   /* time reached (duration_s unless the run failed) */
+    double t_end_s;                   /* time reached (duration_s unless the run failed
+                                       * or stopped) */
     int complete;                     /* 1 if the run reached duration_s */
+    int stopped;                      /* 1: ended at stop_load_g (break-up) at t_end_s;
+                                       * every metric up to then is valid */
 } ve_metrics;
 
 /* Called at each break time (in order, once each) before the run continues: switch the
@@ -140,6 +150,24 @@ int ve_metrics_to_json(const ve_metrics *m, const char *status, struct cJSON **o
                        ve_error *err);
 /* The same, printed to f (formatted, one trailing newline). */
 int ve_metrics_write_json(const ve_metrics *m, const char *status, FILE *f, ve_error *err);
+
+/* ---- the metrics as flat named columns (sweep rows, calibration targets, worst-case
+ * objectives: one list, docs/metrics.md) ----------------------------------------------
+ * Fixed columns first (t_bank90_s, ..., t_end_s), then per critical time t (printed %g)
+ * at<t>_altitude_change_ft, at<t>_climb_rate_fps, at<t>_pitch_deg, at<t>_pitch_rate_rad_s,
+ * at<t>_bank_deg, at<t>_roll_rate_rad_s, at<t>_yaw_deg, at<t>_yaw_rate_rad_s,
+ * at<t>_airspeed_kt, at<t>_nz_g, at<t>_ncp_z_g, at<t>_ncp_y_g, at<t>_tilt_deg.
+ * An unreached event or invalid value is NaN. */
+#define VE_MET_NFIXED 29
+#define VE_MET_NAT 13
+int ve_metrics_ncolumns(const ve_metrics_config *cfg);
+/* Name of column i into buf (VE_OK, VE_ERR_ARG for a bad index, VE_ERR_RANGE if it does
+ * not fit). */
+int ve_metrics_column_name(const ve_metrics_config *cfg, int i, char *buf, size_t size);
+/* Value of column i (NaN when not reached / not valid / bad index). */
+double ve_metrics_column(const ve_metrics *m, int i);
+/* Index of the column named name, or -1. */
+int ve_metrics_column_find(const ve_metrics_config *cfg, const char *name);
 
 #ifdef __cplusplus
 }

@@ -16,15 +16,18 @@
  *   critical_times_s: [0.15, 0.3, 0.5]
  *   load_limit_g: 9.0
  *   output_interval_s: 0.01           # time-history rows
- *   solver: {method: adams, rtol: 1e-8, atol: 1e-9, max_step_s: 0}
+ *   solver: {method: adams, rtol: 1e-6, atol: 1e-8, max_step_s: 0}   # the defaults
+ *   stop_load_g: 40                   # end the run (structural break-up) at this |n|
+ *   adjust:                           # optional aircraft-data changes (dispersions)
+ *     - {key: lateral.cl_p, scale: 1.1}   # exactly one of scale / offset / set
  * Failure keys: kind (required), onset_s, ramp_s, severity (0..1), side (right|left),
  * direction (nose_up|nose_down, te_down|te_up, right|left), engines (1|2), spooldown_s,
  * aeroelastic_loss. A failure that does not apply in the trimmed flight mode (e.g. a
  * wing-fan loss at 600 kt) is an input error naming its line.
  *
  * Invariants: loading never touches the aircraft; a run is a pure function of the
- * scenario and the aircraft data; ve_scenario_run allocates only its sim and trimmer
- * (a sweep will use the lower-level pieces with per-thread re-use).
+ * scenario and the aircraft data; a ve_runner (one per thread) is reused across runs
+ * with no allocation per run.
  *
  * SPDX-License-Identifier: GPL-3.0-or-later
  */
@@ -43,6 +46,16 @@ extern "C" {
 #endif
 
 #define VE_SCN_PATH_LEN 1024
+#define VE_SCN_MAX_ADJ 32
+/* Default stop_load_g of a scenario: |n| at the c.g. at which the airframe has surely
+ * broken up (more than twice the ultimate load, 1.5 x 9 g, of the design): the run ends
+ * there with status "breakup"; metrics up to that time stand. */
+#define VE_SCN_STOP_LOAD_G 30.0
+/* Default tolerances of a scenario run (a body file's are 1e-8/1e-9): over the report's
+ * 26 cases they change event times by < 1e-4 s (typically 1e-6 s) and load peaks by
+ * < 0.02 g against 1e-8/1e-9, at half the cost (docs/metrics.md). */
+#define VE_SCN_RTOL 1e-6
+#define VE_SCN_ATOL 1e-8
 
 typedef struct ve_scenario {
     char name[VE_SCN_PATH_LEN];      /* the file it came from (messages) */
@@ -55,6 +68,8 @@ typedef struct ve_scenario {
     ve_metrics_config metrics;       /* duration, critical times, load limit */
     double output_interval_s;
     ve_solver_options solver;
+    int nadj;                        /* aircraft-data adjustments, applied in order to */
+    ve_ac_adjust adj[VE_SCN_MAX_ADJ];/* a copy of the loaded data before the trim */
 } ve_scenario;
 
 void ve_scenario_init(ve_scenario *s);
@@ -71,7 +86,9 @@ typedef struct ve_scenario_result {
     ve_trim_result trim;
     ve_metrics metrics;
     long rows;
-    char status[32];                 /* "ok", "trim_failed", "integration_failed" */
+    char status[32];                 /* "ok", "breakup" (ended at stop_load_g),
+                                      * "trim_failed", "integration_failed", "bad_data"
+                                      * (an adjustment left the data out of range) */
     char reason[512];
 } ve_scenario_result;
 
@@ -84,6 +101,15 @@ int ve_scenario_check_mode(const ve_scenario *s, ve_flight_mode mode, ve_error *
  * negative status for bad input. */
 int ve_scenario_run(const ve_scenario *s, const ve_aircraft_data *data, FILE *csv,
                     ve_scenario_result *res, ve_error *err);
+
+/* A reusable run context (trimmer, simulation, failure model): one per thread. Create
+ * once, run any number of scenarios with no allocation per run; ve_scenario_run is
+ * create + run + free. */
+typedef struct ve_runner ve_runner;
+ve_runner *ve_runner_create(ve_error *err);
+void ve_runner_free(ve_runner *r);
+int ve_runner_run(ve_runner *r, const ve_scenario *s, const ve_aircraft_data *data,
+                  FILE *csv, ve_scenario_result *res, ve_error *err);
 
 #ifdef __cplusplus
 }

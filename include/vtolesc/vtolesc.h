@@ -20,5 +20,9 @@
 #include "vtolesc/failure.h"
 #include "vtolesc/scenario.h"
 #include "vtolesc/metrics.h"
+#include "vtolesc/calibrate.h"
+#include "vtolesc/sweep.h"
+#include "vtolesc/sweeprun.h"
+#include "vtolesc/fsutil.h"
 
 #endif

@@ -12,5 +12,31 @@ enum { VE_EXIT_OK = 0, VE_EXIT_FAIL = 1, VE_EXIT_USAGE = 2 };
 int ve_cli_run(int argc, char **argv);
 int ve_cli_trim(int argc, char **argv);
 int ve_cli_screen(int argc, char **argv);
+int ve_cli_sweep(int argc, char **argv);
+int ve_cli_table(int argc, char **argv);
+int ve_cli_calibrate(int argc, char **argv);
+
+/* Shared by cmd_sweep.c, cmd_table.c and sweep_mpi.c (the sweep driver's CLI side). */
+#include <signal.h>
+#include "vtolesc/sweeprun.h"
+enum { VE_EXIT_INTERRUPTED = 130 };
+extern volatile sig_atomic_t ve_cli_stop;     /* set by SIGINT / SIGTERM */
+void ve_cli_sweep_signals(void);
+const char *ve_cli_git_revision(void);
+const char *ve_cli_build_id(void);
+typedef struct ve_cli_progress {
+    const char *prog;
+    int quiet, tty, last_decile;
+    double last_print;
+} ve_cli_progress;
+void ve_cli_progress_init(ve_cli_progress *p, const char *prog, int quiet);
+void ve_cli_progress_cb(const ve_sweeprun_progress *p, void *user);
+/* Print the outcome of a sweep run and return the exit code. */
+int ve_cli_sweep_outcome(const char *prog, const char *file, const char *dir, int rc,
+                         const ve_sweeprun_report *rep, const ve_error *err, int quiet);
+/* MPI (sweep_mpi.c, built with VTOLESC_MPI): 1 if started by an MPI launcher. */
+int ve_cli_mpi_launched(void);
+int ve_cli_sweep_mpi(const char *file, const char *dir, const ve_sweeprun_opts *o,
+                     int quiet);
 
 #endif

@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "vtolesc/fsutil.h"
 #include "vtolesc/screen.h"
 
 #define DEFAULT_OUT "out/screen"
@@ -36,35 +37,6 @@ static void screen_usage(FILE *fp)
             "               the last row)\n"
             "  --help       this text\n\n"
             "exit status: 0 written, 1 cannot write, 2 bad usage or bad input.\n");
-}
-
-/* mkdir -p; 0 or -1 with errno. */
-static int make_dirs(const char *dir)
-{
-    char buf[PATH_MAX_LEN];
-    size_t n = strlen(dir);
-    if (n == 0 || n >= sizeof buf) {
-        errno = ENAMETOOLONG;
-        return -1;
-    }
-    memcpy(buf, dir, n + 1);
-    for (size_t i = 1; i <= n; ++i) {
-        if (buf[i] != '/' && buf[i] != '\0')
-            continue;
-        const char c = buf[i];
-        buf[i] = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-            return -1;
-        buf[i] = c;
-    }
-    struct stat st;
-    if (stat(dir, &st) != 0)
-        return -1;
-    if (!S_ISDIR(st.st_mode)) {
-        errno = ENOTDIR;
-        return -1;
-    }
-    return 0;
 }
 
 static int write_csv(const char *path, const ve_screen_table *t)
@@ -382,7 +354,7 @@ int ve_cli_screen(int argc, char **argv)
         free(d);
         return VE_EXIT_USAGE;
     }
-    if (make_dirs(out) != 0) {
+    if (ve_make_dirs(out) != 0) {
         fprintf(stderr, "vtolesc screen: cannot create directory '%s': %s\n", out,
                 strerror(errno));
         free(d);

@@ -16,6 +16,9 @@ static const struct {
     {"run", ve_cli_run, "run a body or scenario file: time history (CSV), metrics (JSON)"},
     {"trim", ve_cli_trim, "trim the aircraft at an airspeed, altitude and load factor"},
     {"screen", ve_cli_screen, "vehicle screening (Section III): Figs 5-14 as CSV + index"},
+    {"sweep", ve_cli_sweep, "run a sweep file (threads/MPI): samples.csv, summary.json"},
+    {"table", ve_cli_table, "the report's Figs 15-54: run its sweeps, one CSV per figure"},
+    {"calibrate", ve_cli_calibrate, "fit uncertain aircraft data to the report's results"},
 };
 
 static void usage(FILE *fp)
@@ -27,7 +30,7 @@ static void usage(FILE *fp)
             "VTOL crew-escape failure simulation (AFFDL-TR-70-1) and escape-envelope sweeps.\n\n"
             "commands:\n");
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i)
-        fprintf(fp, "  %-8s %s\n", commands[i].name, commands[i].summary);
+        fprintf(fp, "  %-9s %s\n", commands[i].name, commands[i].summary);
     fprintf(fp, "\nexit status: 0 ok, 1 the run failed, 2 bad usage or bad input.\n");
 }
 

@@ -10,4 +10,5 @@ failures:
 duration_s: 3
 critical_times_s: [0.15, 0.3, 0.5]
 load_limit_g: 9.0
+stop_load_g: 0   # the report's run continued past break-up
 output_interval_s: 0.01

@@ -138,6 +138,9 @@ mach:
   lift_slope_factor: {mach: [0, 0.6, 0.8], values: [1.0, 1.25, 1.6]}
   cd0_increment: {mach: [0, 0.7, 0.8], values: [0.0, 0.0, 0.01]}
   cm_alpha_increment: {mach: [0, 0.8], values: [0.0, -0.05]}
+  cn_max_mach_lo: 0.4
+  cn_max_mach_hi: 0.9
+  cn_max_factor_hi: 0.8
 limits:
   alpha_max_rad: 1.5708
   beta_max_rad: 1.5708

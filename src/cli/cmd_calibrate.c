@@ -1,0 +1,217 @@
+/*
+ * cmd_calibrate.c — `vtolesc calibrate`: fit the uncertain parameters of the
+ * reconstructed aircraft data to the report's stated results (vtolesc/calibrate.h) and
+ * write the calibrated overlay data file and the Markdown report; `--check` evaluates
+ * an aircraft data file against the targets without fitting.
+ * Files are written to a temporary name and renamed, so a failed run never leaves a
+ * half-written default aircraft behind.
+ * Exit: 0 done (check: every target met), 1 run failed (check: a target missed),
+ * 2 bad usage or bad input.
+ * SPDX-License-Identifier: GPL-3.0-or-later
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "vtolesc/calibrate.h"
+
+static void calibrate_usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: vtolesc calibrate FILE [--output DATA.yaml] [--report FILE.md]\n"
+            "                              [--maxeval N]\n"
+            "       vtolesc calibrate FILE --check [--aircraft DATA.yaml]\n\n"
+            "Fit the uncertain parameters of the reconstructed aircraft data (FILE lists\n"
+            "them with their physical bounds, and the report's stated results as targets)\n"
+            "with NLopt, then write the calibrated overlay data file (base + adjust) and a\n"
+            "Markdown report of every target and parameter before and after.\n"
+            "With --check, evaluate an aircraft (default: the default aircraft) against the\n"
+            "targets without fitting.\n\n"
+            "  --output FILE   overlay to write (default: FILE's `output:`)\n"
+            "  --report FILE   report to write (default: FILE's `report:`; - = stdout)\n"
+            "  --maxeval N     NLopt evaluation budget (default: FILE's `maxeval:`)\n"
+            "  --check         evaluate only; exit 1 if a target is missed\n"
+            "  --aircraft FILE the data file --check evaluates (default: default)\n"
+            "  --help          this text\n\n"
+            "exit status: 0 done / all targets met, 1 failed / a target missed, 2 bad usage or\n"
+            "bad input.\n");
+}
+
+static void print_eval(const ve_calibration *cal, const ve_cal_eval *ev, const char *label)
+{
+    printf("%-44s %-28s %10s %12s  %s\n", "case", "metric", "target", label, "met");
+    for (int j = 0; j < cal->ntarget; ++j) {
+        const ve_cal_target *t = &cal->target[j];
+        const char *cs = strrchr(cal->case_path[t->ncase], '/');
+        char tg[48];
+        if (t->kind == VE_CAL_VALUE)
+            snprintf(tg, sizeof tg, "%.3g±%.2g", t->value, t->tol);
+        else
+            snprintf(tg, sizeof tg, "%s%.3g", t->kind == VE_CAL_MAX ? "<=" : ">=", t->value);
+        printf("%-44s %-28s %10s ", cs ? cs + 1 : cal->case_path[t->ncase], t->metric, tg);
+        if (isfinite(ev->sim[j]))
+            printf("%12.4g  %s\n", ev->sim[j], ev->pass[j] ? "yes" : "NO");
+        else
+            printf("%12s  %s\n", "not reached", "NO");
+    }
+    printf("objective %.6g\n", ev->objective);
+}
+
+/* Write via FILE.tmp + rename. */
+static int write_atomic(const char *path, const ve_calibration *cal, const ve_cal_result *res,
+                        int report)
+{
+    char tmp[VE_SCN_PATH_LEN + 8];
+    ve_error err;
+    ve_error_clear(&err);
+    if (strcmp(path, "-") == 0)
+        return ve_calibration_write_report(cal, res, stdout, &err) == VE_OK ? 0 : -1;
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "vtolesc calibrate: cannot open '%s' for writing: %s\n", tmp,
+                strerror(errno));
+        return -1;
+    }
+    int rc = report ? ve_calibration_write_report(cal, res, f, &err)
+                    : ve_calibration_write_overlay(cal, res, f, &err);
+    if (fclose(f) != 0 && rc == VE_OK)
+        rc = ve_error_set(&err, VE_ERR_IO, "close failed: %s", strerror(errno));
+    if (rc == VE_OK && rename(tmp, path) != 0)
+        rc = ve_error_set(&err, VE_ERR_IO, "rename to '%s' failed: %s", path, strerror(errno));
+    if (rc != VE_OK) {
+        fprintf(stderr, "vtolesc calibrate: %s: %s\n", path, err.msg);
+        remove(tmp);
+        return -1;
+    }
+    return 0;
+}
+
+int ve_cli_calibrate(int argc, char **argv)
+{
+    const char *file = NULL, *output = NULL, *report = NULL, *aircraft = "default";
+    long maxeval = 0;
+    int check = 0;
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            calibrate_usage(stdout);
+            return VE_EXIT_OK;
+        } else if (strcmp(a, "--check") == 0) {
+            check = 1;
+        } else if ((strcmp(a, "--output") == 0 || strcmp(a, "--report") == 0 ||
+                    strcmp(a, "--maxeval") == 0 || strcmp(a, "--aircraft") == 0)) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "vtolesc calibrate: %s needs a value\n", a);
+                return VE_EXIT_USAGE;
+            }
+            const char *v = argv[++i];
+            if (strcmp(a, "--output") == 0) {
+                output = v;
+            } else if (strcmp(a, "--report") == 0) {
+                report = v;
+            } else if (strcmp(a, "--aircraft") == 0) {
+                aircraft = v;
+            } else {
+                char *end = NULL;
+                errno = 0;
+                maxeval = strtol(v, &end, 10);
+                if (errno || !end || *end || maxeval < 1 || maxeval > 100000) {
+                    fprintf(stderr, "vtolesc calibrate: --maxeval '%s': expected an integer "
+                                    "in [1, 100000]\n", v);
+                    return VE_EXIT_USAGE;
+                }
+            }
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "vtolesc calibrate: unknown option '%s' (see --help)\n", a);
+            return VE_EXIT_USAGE;
+        } else if (!file) {
+            file = a;
+        } else {
+            fprintf(stderr, "vtolesc calibrate: one calibration file only (got '%s' too)\n",
+                    a);
+            return VE_EXIT_USAGE;
+        }
+    }
+    if (!file) {
+        calibrate_usage(stderr);
+        return VE_EXIT_USAGE;
+    }
+    ve_calibration *cal = malloc(sizeof *cal);
+    ve_aircraft_data *base = malloc(sizeof *base);
+    ve_cal_result *res = malloc(sizeof *res);
+    int code = VE_EXIT_OK;
+    ve_error err;
+    ve_error_clear(&err);
+    if (!cal || !base || !res) {
+        fprintf(stderr, "vtolesc calibrate: out of memory\n");
+        code = VE_EXIT_FAIL;
+        goto done;
+    }
+    if (ve_calibration_load(file, cal, &err) != VE_OK) {
+        fprintf(stderr, "vtolesc calibrate: %s\n", err.msg);
+        code = VE_EXIT_USAGE;
+        goto done;
+    }
+    if (maxeval > 0)
+        cal->maxeval = maxeval;
+    if (check) {
+        if (ve_aircraft_data_load(aircraft, base, &err) != VE_OK) {
+            fprintf(stderr, "vtolesc calibrate: %s\n", err.msg);
+            code = VE_EXIT_USAGE;
+            goto done;
+        }
+        cal->nparam = 0;   /* the data as they are */
+        ve_cal_eval ev;
+        if (ve_calibration_evaluate(cal, base, NULL, &ev, &err) != VE_OK) {
+            fprintf(stderr, "vtolesc calibrate: %s\n", err.msg);
+            code = VE_EXIT_USAGE;
+            goto done;
+        }
+        print_eval(cal, &ev, aircraft);
+        int met = 1;
+        for (int j = 0; j < cal->ntarget; ++j)
+            met = met && ev.pass[j];
+        printf("%s\n", met ? "every target met" : "a target is missed");
+        code = met ? VE_EXIT_OK : VE_EXIT_FAIL;
+        goto done;
+    }
+    if (ve_aircraft_data_load(cal->base, base, &err) != VE_OK) {
+        fprintf(stderr, "vtolesc calibrate: %s: base: %s\n", file, err.msg);
+        code = VE_EXIT_USAGE;
+        goto done;
+    }
+    int rc = ve_calibrate(cal, base, res, &err);
+    if (rc != VE_OK) {
+        fprintf(stderr, "vtolesc calibrate: %s\n", err.msg);
+        code = rc == VE_ERR_SOLVER || rc == VE_ERR_MODEL ? VE_EXIT_FAIL : VE_EXIT_USAGE;
+        goto done;
+    }
+    print_eval(cal, &res->before, "before");
+    print_eval(cal, &res->after, "after");
+    printf("%ld evaluations\n", res->nevals);
+    for (int i = 0; i < cal->nparam; ++i)
+        printf("  %-34s %-6s %.6g -> %.6g  [%.6g, %.6g]\n", cal->param[i].key,
+               ve_adjust_op_name(cal->param[i].op), cal->param[i].start, res->x[i],
+               cal->param[i].lo, cal->param[i].hi);
+    if (output)
+        snprintf(cal->output, sizeof cal->output, "%s", output);
+    if (report)
+        snprintf(cal->report, sizeof cal->report, "%s", report);
+    if (cal->output[0] && write_atomic(cal->output, cal, res, 0) != 0)
+        code = VE_EXIT_FAIL;
+    else if (cal->output[0])
+        fprintf(stderr, "vtolesc calibrate: wrote %s\n", cal->output);
+    if (cal->report[0] && write_atomic(cal->report, cal, res, 1) != 0)
+        code = VE_EXIT_FAIL;
+    else if (cal->report[0] && strcmp(cal->report, "-") != 0)
+        fprintf(stderr, "vtolesc calibrate: wrote %s\n", cal->report);
+done:
+    free(cal);
+    free(base);
+    free(res);
+    return code;
+}

@@ -1,0 +1,362 @@
+/*
+ * cmd_sweep.c — `vtolesc sweep FILE [--threads N] [--out DIR] [--resume] [--limit N]
+ * [--chunk N] [--quiet]`: run every sample of a sweep file into DIR (default
+ * out/<sweep name>): DIR/samples.csv (one row per sample, index order), DIR/sweep.yaml
+ * (the resolved sweep), DIR/checkpoint, DIR/summary.json (docs/sweep-output.md).
+ * Under an MPI launcher (mpirun, srun) the samples are spread over the ranks
+ * (sweep_mpi.c) with the same bytes as one process.
+ *
+ * Owns the CLI side shared with `vtolesc table` and the MPI driver: the SIGINT/SIGTERM
+ * stop flag (first signal: finish the written chunks and stop; a second one kills),
+ * the progress line on stderr (a redrawn bar on a terminal, a line every ~10 s or 10 %
+ * otherwise, nothing with --quiet) and the outcome message / exit code.
+ * Exit: 0 complete (failed samples are rows, not errors), 1 run or write failure,
+ * 2 bad usage or bad input, 130 interrupted (resumable with --resume).
+ * SPDX-License-Identifier: GPL-3.0-or-later
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "vtolesc/vtolesc.h"
+#include "vtolesc/sweeprun.h"
+
+#ifndef VTOLESC_GIT_REVISION
+#define VTOLESC_GIT_REVISION "unknown"
+#endif
+
+volatile sig_atomic_t ve_cli_stop = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    ve_cli_stop = 1;
+}
+
+void ve_cli_sweep_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;      /* a second Ctrl-C kills at once */
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+const char *ve_cli_git_revision(void)
+{
+    return VTOLESC_GIT_REVISION[0] ? VTOLESC_GIT_REVISION : "unknown";
+}
+
+const char *ve_cli_build_id(void)
+{
+    /* FNV-1a 64 of the executable (the library is linked in statically): a rebuilt
+     * binary is another build, whatever the configure-time git revision says */
+    static char id[32];
+    if (id[0])
+        return id;
+    snprintf(id, sizeof id, "unknown");
+    FILE *f = fopen("/proc/self/exe", "rb");
+    if (!f)
+        return id;
+    unsigned long long h = 1469598103934665603ULL;
+    unsigned char buf[65536];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+        for (size_t i = 0; i < n; ++i) {
+            h ^= buf[i];
+            h *= 1099511628211ULL;
+        }
+    if (!ferror(f))
+        snprintf(id, sizeof id, "%016llx", h);
+    fclose(f);
+    return id;
+}
+
+static double mono_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void ve_cli_progress_init(ve_cli_progress *p, const char *prog, int quiet)
+{
+    memset(p, 0, sizeof *p);
+    p->prog = prog;
+    p->quiet = quiet;
+    p->tty = isatty(STDERR_FILENO);
+    p->last_decile = -1;
+    p->last_print = -1e9;
+}
+
+static void fmt_dur(double s, char *buf, size_t n)
+{
+    if (!isfinite(s) || s < 0) {
+        snprintf(buf, n, "--:--");
+        return;
+    }
+    const long t = (long)(s + 0.5);
+    if (t >= 3600)
+        snprintf(buf, n, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+    else
+        snprintf(buf, n, "%ld:%02ld", t / 60, t % 60);
+}
+
+void ve_cli_progress_cb(const ve_sweeprun_progress *p, void *user)
+{
+    ve_cli_progress *c = user;
+    if (!c || c->quiet)
+        return;
+    const double now = mono_s();
+    const long session = p->done - p->resumed_from;
+    const double rate = p->elapsed_s > 0 ? (double)session / p->elapsed_s : 0.0;
+    const double eta = rate > 0 ? (double)(p->total - p->done) / rate : NAN;
+    const double frac = p->total > 0 ? (double)p->done / (double)p->total : 1.0;
+    const int decile = (int)(frac * 10.0);
+    char e[32];
+    fmt_dur(eta, e, sizeof e);
+    if (c->tty) {
+        if (!p->final && now - c->last_print < 0.2)
+            return;
+        c->last_print = now;
+        char bar[31];
+        const int w = 30, fill = (int)(frac * w);
+        for (int i = 0; i < w; ++i)
+            bar[i] = i < fill ? '=' : (i == fill ? '>' : ' ');
+        bar[w] = '\0';
+        fprintf(stderr, "\r%s: [%s] %ld/%ld %5.1f%%  %.0f samples/s  ETA %s  failures %ld ",
+                c->prog, bar, p->done, p->total, 100.0 * frac, rate, e, p->failed);
+        if (p->final)
+            fputc('\n', stderr);
+        fflush(stderr);
+    } else {
+        if (!p->final && now - c->last_print < 10.0 && decile == c->last_decile)
+            return;
+        if (p->final && p->done == p->total && c->last_decile == 10)
+            return;
+        c->last_print = now;
+        c->last_decile = decile;
+        fprintf(stderr, "%s: %ld/%ld samples (%.1f%%), %.0f samples/s, ETA %s, %ld failures\n",
+                c->prog, p->done, p->total, 100.0 * frac, rate, e, p->failed);
+    }
+}
+
+static void print_status_counts(const char *dir)
+{
+    char path[PATH_MAX];
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return;
+    char *buf = NULL;
+    size_t cap = 0, len = 0;
+    char tmp[65536];
+    size_t r;
+    while ((r = fread(tmp, 1, sizeof tmp, f)) > 0) {
+        if (len + r + 1 > cap) {
+            cap = (len + r + 1) * 2;
+            char *nb = realloc(buf, cap);
+            if (!nb)
+                break;
+            buf = nb;
+        }
+        memcpy(buf + len, tmp, r);
+        len += r;
+    }
+    fclose(f);
+    if (!buf)
+        return;
+    buf[len] = '\0';
+    cJSON *j = cJSON_Parse(buf);
+    free(buf);
+    const cJSON *sc = j ? cJSON_GetObjectItemCaseSensitive(j, "status_counts") : NULL;
+    if (sc) {
+        fprintf(stderr, "  status:");
+        const cJSON *it;
+        int first = 1;
+        cJSON_ArrayForEach(it, sc) {
+            fprintf(stderr, "%s %s %.0f", first ? "" : ",", it->string, it->valuedouble);
+            first = 0;
+        }
+        fputc('\n', stderr);
+    }
+    cJSON_Delete(j);
+}
+
+int ve_cli_sweep_outcome(const char *prog, const char *file, const char *dir, int rc,
+                         const ve_sweeprun_report *rep, const ve_error *err, int quiet)
+{
+    if (rc == VE_SWEEPRUN_INTERRUPTED) {
+        fprintf(stderr,
+                "%s: interrupted: %ld of %ld samples are in %s/samples.csv (checkpointed)\n"
+                "%s: continue with: vtolesc %s %s --out %s --resume\n",
+                prog, rep ? rep->done : 0L, rep ? rep->total : 0L, dir, prog,
+                strncmp(prog, "vtolesc ", 8) == 0 ? prog + 8 : "sweep", file, dir);
+        return VE_EXIT_INTERRUPTED;
+    }
+    if (rc < 0) {
+        fprintf(stderr, "%s: %s\n", prog, err && err->msg[0] ? err->msg : ve_status_name(rc));
+        return (rc == VE_ERR_ARG || rc == VE_ERR_PARSE || rc == VE_ERR_RANGE) ? VE_EXIT_USAGE
+                                                                              : VE_EXIT_FAIL;
+    }
+    if (!quiet && rep) {
+        const long n = rep->done - rep->resumed_from;
+        fprintf(stderr,
+                "%s: %s: %ld samples%s in %.2f s (%.0f samples/s), %ld failed -> %s/samples.csv, "
+                "%s/summary.json\n",
+                prog, file, rep->done, rep->resumed_from ? " (resumed)" : "", rep->elapsed_s,
+                rep->elapsed_s > 0 ? (double)n / rep->elapsed_s : 0.0, rep->failed, dir, dir);
+        print_status_counts(dir);
+    }
+    return VE_EXIT_OK;
+}
+
+static void sweep_usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: vtolesc sweep FILE.yaml [--out DIR] [--threads N] [--resume] [--limit N]\n"
+            "                               [--chunk N] [--quiet]\n\n"
+            "Run every sample of a sweep file (docs/sweeps.md) and write, in DIR:\n"
+            "  samples.csv   one row per sample in index order: index, the axes, status,\n"
+            "                reason, the crew-escape metrics (docs/sweep-output.md)\n"
+            "  sweep.yaml    the resolved sweep, tool version and git revision\n"
+            "  checkpoint    how far samples.csv is complete (for --resume)\n"
+            "  summary.json  counts by status, statistics and percentiles per metric, the\n"
+            "                probability of an earthward ejection per critical time\n"
+            "Rows are a pure function of (file, index): the same bytes at any --threads,\n"
+            "any number of MPI ranks, and after any interruption and --resume.\n\n"
+            "  --out DIR     output directory (default: out/<sweep name>)\n"
+            "  --threads N   OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
+            "  --resume      continue DIR from its checkpoint (the sweep must be the same);\n"
+            "                without it an existing non-empty DIR/samples.csv is an error\n"
+            "  --limit N     only the first N samples (resume with a larger N extends)\n"
+            "  --chunk N     samples per checkpointed chunk (default: the sweep's chunk)\n"
+            "  --quiet       no progress, no summary line\n"
+            "  --help        this text\n\n"
+            "MPI: mpirun -n K vtolesc sweep FILE ... spreads chunks over K ranks (rank 0\n"
+            "hands them out on request and writes; every rank computes, each with\n"
+            "--threads threads). This build: %s.\n\n"
+            "Ctrl-C finishes writing the completed chunks and exits with status 130; run\n"
+            "the same command with --resume to continue.\n"
+            "exit status: 0 complete (failed samples are rows with their status), 1 a run\n"
+            "or write failed, 2 bad usage or bad input, 130 interrupted.\n",
+#ifdef VTOLESC_HAVE_MPI
+            "with MPI"
+#else
+            "without MPI (configure with -DVTOLESC_MPI=ON)"
+#endif
+    );
+}
+
+static int parse_long_arg(const char *opt, const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    errno = 0;
+    const long v = strtol(s, &end, 10);
+    if (errno || end == s || *end || v < lo || v > hi) {
+        fprintf(stderr, "vtolesc sweep: %s: '%s' is not an integer in [%ld, %ld]\n", opt, s,
+                lo, hi);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+int ve_cli_sweep(int argc, char **argv)
+{
+    const char *in = NULL, *dir = NULL;
+    long threads = 0, limit = 0, chunk = 0;
+    int resume = 0, quiet = 0;
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            sweep_usage(stdout);
+            return VE_EXIT_OK;
+        } else if (strcmp(a, "--out") == 0 || strcmp(a, "-o") == 0 ||
+                   strcmp(a, "--threads") == 0 || strcmp(a, "-j") == 0 ||
+                   strcmp(a, "--limit") == 0 || strcmp(a, "--chunk") == 0) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "vtolesc sweep: %s needs a value\n", a);
+                return VE_EXIT_USAGE;
+            }
+            const char *v = argv[++i];
+            if (strcmp(a, "--out") == 0 || strcmp(a, "-o") == 0)
+                dir = v;
+            else if (strcmp(a, "--threads") == 0 || strcmp(a, "-j") == 0) {
+                if (parse_long_arg(a, v, 1, 4096, &threads))
+                    return VE_EXIT_USAGE;
+            } else if (strcmp(a, "--limit") == 0) {
+                if (parse_long_arg(a, v, 1, VE_SWEEP_MAX_SAMPLES, &limit))
+                    return VE_EXIT_USAGE;
+            } else if (parse_long_arg(a, v, 1, VE_SWEEPRUN_MAX_CHUNK, &chunk)) {
+                return VE_EXIT_USAGE;
+            }
+        } else if (strcmp(a, "--resume") == 0) {
+            resume = 1;
+        } else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {
+            quiet = 1;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "vtolesc sweep: unknown option '%s' (see vtolesc sweep --help)\n", a);
+            return VE_EXIT_USAGE;
+        } else if (!in) {
+            in = a;
+        } else {
+            fprintf(stderr, "vtolesc sweep: one sweep file only (got '%s' and '%s')\n", in, a);
+            return VE_EXIT_USAGE;
+        }
+    }
+    if (!in) {
+        sweep_usage(stderr);
+        return VE_EXIT_USAGE;
+    }
+    ve_sweeprun_opts o;
+    ve_sweeprun_opts_init(&o);
+    o.threads = (int)threads;
+    o.limit = limit;
+    o.chunk = chunk;
+    o.resume = resume;
+    o.stop = &ve_cli_stop;
+    o.info.tool_version = ve_version();
+    o.info.git_revision = ve_cli_git_revision();
+    o.info.build_id = ve_cli_build_id();
+#ifdef VTOLESC_HAVE_MPI
+    if (ve_cli_mpi_launched())
+        return ve_cli_sweep_mpi(in, dir, &o, quiet);
+#endif
+    ve_error err;
+    ve_error_clear(&err);
+    ve_sweep *sw = NULL;
+    if (ve_sweep_load(in, &sw, &err) != VE_OK) {
+        fprintf(stderr, "vtolesc sweep: %s\n", err.msg);
+        return VE_EXIT_USAGE;
+    }
+    char defdir[PATH_MAX];
+    if (!dir) {
+        snprintf(defdir, sizeof defdir, "out/%s", ve_sweep_name(sw));
+        dir = defdir;
+    }
+    if (o.chunk == 0)
+        o.chunk = ve_sweep_chunk(sw);
+    ve_cli_progress prog;
+    ve_cli_progress_init(&prog, "vtolesc sweep", quiet);
+    o.progress = ve_cli_progress_cb;
+    o.progress_user = &prog;
+    ve_cli_sweep_signals();
+    ve_sweeprun_report rep;
+    const int rc = ve_sweeprun_run(sw, dir, &o, &rep, &err);
+    const int code = ve_cli_sweep_outcome("vtolesc sweep", in, dir, rc, &rep, &err, quiet);
+    ve_sweep_free(sw);
+    return code;
+}

@@ -1,0 +1,22 @@
+# cli_lib.sh — shared helpers of the shell tests (sourced, not run): a scratch directory
+# removed on exit, pass/fail counters, and checks of exit codes, messages and files.
+# SPDX-License-Identifier: GPL-3.0-or-later
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+expect_rc() { # expected-rc description command...
+  local want=$1 what=$2; shift 2
+  "$@" >"$TMP/stdout.txt" 2>"$TMP/stderr.txt"
+  local rc=$?
+  if [ "$rc" -eq "$want" ]; then ok; else bad "$what: exit $rc, wanted $want; stderr: $(head -c 600 "$TMP/stderr.txt")"; fi
+}
+expect_err() { # pattern description
+  if grep -q -- "$1" "$TMP/stderr.txt"; then ok; else bad "$2: stderr lacks '$1': $(head -c 400 "$TMP/stderr.txt")"; fi
+}
+same() { # a b description
+  if cmp -s "$1" "$2"; then ok; else bad "$3: $1 and $2 differ"; fi
+}
