@@ -6,6 +6,12 @@
  * Invariants: all buffers live in the struct (no allocation after ve_sim_create);
  * output times are t_grid0 + k * dt (never accumulated); the state x is only changed
  * by ve_sim_start and by accepted integrator steps.
+ * One-entry evaluation cache: CVODE evaluates the root functions at the end of every
+ * step, and the metrics' step hook samples the same point, as do a restart's first
+ * right-hand side and its sample: the last model evaluation is kept with its exact
+ * (t, y) and reused when both match to the bit. It is dropped whenever the model may
+ * have changed (start, restart, set_model), so a failure armed at a break is always
+ * seen; the reuse is deterministic (same run, same hits).
  *
  * SPDX-License-Identifier: GPL-3.0-or-later
  */
@@ -42,6 +48,12 @@ struct ve_sim {
     void *stepuser;
     double t_step0;             /* start of the last accepted step */
     double ref_step0[3];        /* continuous-angle reference at its start */
+    int cache_valid;            /* the last evaluation (see the top of the file) */
+    double cache_t;
+    double cache_y[VE_NSTATE];
+    ve_force_input cache_in;
+    ve_force_output cache_out;
+    ve_eom_result cache_res;
 };
 
 ve_sim *ve_sim_create(ve_error *err)
@@ -81,6 +93,7 @@ void ve_sim_set_model(ve_sim *sim, ve_force_fn fn, void *model)
 {
     sim->fn = fn;
     sim->model = model;
+    sim->cache_valid = 0;
 }
 
 void ve_sim_set_point(ve_sim *sim, const double r_body_ft[3])
@@ -151,15 +164,15 @@ static int evaluate(ve_force_fn fn, void *model, double t, const double *x,
     return VE_OK;
 }
 
-int ve_sample_eval(ve_force_fn fn, void *model, double t, const double *x,
-                   const double ref_cont[3], const double point_ft[3], ve_sample *s,
-                   ve_error *err)
+/* The derived quantities of a sample from one evaluation. */
+static void assemble(double t, const double *x, const ve_force_input *inp,
+                     const ve_force_output *outp, const ve_eom_result *resp,
+                     const double ref_cont[3], const double point_ft[3], ve_sample *s)
 {
-    ve_force_input in;
-    ve_eom_result res;
-    int rc = evaluate(fn, model, t, x, &in, &s->forces, &res, err);
-    if (rc != VE_OK)
-        return rc;
+    const ve_force_input in = *inp;
+    const ve_eom_result res = *resp;
+    if (&s->forces != outp)
+        s->forces = *outp;
     s->t_s = t;
     memcpy(s->x, x, sizeof s->x);
     const double *q = x + VE_X_Q0;
@@ -175,26 +188,61 @@ int ve_sample_eval(ve_force_fn fn, void *model, double t, const double *x,
     memcpy(s->pqr_dot_rad_s2, res.pqr_dot_rad_s2, sizeof s->pqr_dot_rad_s2);
     memcpy(s->n_cg_g, res.n_cg_g, sizeof s->n_cg_g);
     ve_load_factor_at(&in, &res, point_ft, s->n_point_g);
+}
+
+int ve_sample_eval(ve_force_fn fn, void *model, double t, const double *x,
+                   const double ref_cont[3], const double point_ft[3], ve_sample *s,
+                   ve_error *err)
+{
+    ve_force_input in;
+    ve_eom_result res;
+    int rc = evaluate(fn, model, t, x, &in, &s->forces, &res, err);
+    if (rc != VE_OK)
+        return rc;
+    assemble(t, x, &in, &s->forces, &res, ref_cont, point_ft, s);
     return VE_OK;
+}
+
+/* The model at (t, y), from the cache when (t, y) is the last point evaluated. */
+static int eval_cached(ve_sim *sim, double t, const double *y, ve_error *err)
+{
+    if (sim->cache_valid && sim->cache_t == t &&
+        memcmp(sim->cache_y, y, sizeof sim->cache_y) == 0)
+        return VE_OK;
+    sim->cache_valid = 0;
+    int rc = evaluate(sim->fn, sim->model, t, y, &sim->cache_in, &sim->cache_out,
+                      &sim->cache_res, err);
+    if (rc != VE_OK)
+        return rc;
+    sim->cache_t = t;
+    memcpy(sim->cache_y, y, sizeof sim->cache_y);
+    sim->cache_valid = 1;
+    return VE_OK;
+}
+
+static int sample_cached(ve_sim *sim, double t, const double *y, const double ref[3],
+                         ve_sample *s, ve_error *err)
+{
+    int rc = eval_cached(sim, t, y, err);
+    if (rc == VE_OK)
+        assemble(t, y, &sim->cache_in, &sim->cache_out, &sim->cache_res, ref, sim->point_ft,
+                 s);
+    return rc;
 }
 
 static int sim_rhs(double t, const double *y, double *ydot, void *user)
 {
     ve_sim *sim = (ve_sim *)user;
-    ve_force_input in;
-    ve_force_output out;
-    ve_eom_result res;
-    if (evaluate(sim->fn, sim->model, t, y, &in, &out, &res, &sim->model_err) != VE_OK)
+    if (eval_cached(sim, t, y, &sim->model_err) != VE_OK)
         return -1;
-    memcpy(ydot, res.xdot, VE_NSTATE * sizeof(double));
+    memcpy(ydot, sim->cache_res.xdot, VE_NSTATE * sizeof(double));
     return 0;
 }
 
 static int sim_root(double t, const double *y, double *g, void *user)
 {
     ve_sim *sim = (ve_sim *)user;
-    if (ve_sample_eval(sim->fn, sim->model, t, y, sim->ref_cont, sim->point_ft,
-                       &sim->scratch, &sim->model_err) != VE_OK)
+    if (sample_cached(sim, t, y, sim->ref_cont, &sim->scratch, &sim->model_err) != VE_OK)
         return -1;
     return sim->evfn(&sim->scratch, g, sim->evuser);
 }
@@ -209,8 +257,7 @@ static void update_ref(ve_sim *sim, const double *x)
 
 static int emit(ve_sim *sim, double t, const double *x, ve_error *err)
 {
-    int rc = ve_sample_eval(sim->fn, sim->model, t, x, sim->ref_cont, sim->point_ft,
-                            &sim->scratch, err);
+    int rc = sample_cached(sim, t, x, sim->ref_cont, &sim->scratch, err);
     if (rc != VE_OK)
         return ve_error_prefix(err, "output at t = %g s: ", t);
     memcpy(sim->ref_cont, sim->scratch.euler_cont_rad, sizeof sim->ref_cont);
@@ -222,6 +269,7 @@ static int emit(ve_sim *sim, double t, const double *x, ve_error *err)
 static int reset_integrator(ve_sim *sim, ve_error *err)
 {
     ve_error_clear(&sim->model_err);
+    sim->cache_valid = 0;   /* start or restart: the model may have changed */
     return ve_integrator_reset(sim->ig, sim_rhs, sim, sim->t, sim->x, sim->nev,
                                sim->nev > 0 ? sim_root : NULL, sim->evdir, err);
 }
@@ -347,7 +395,7 @@ int ve_sim_sample_at(ve_sim *sim, double t, ve_sample *out, ve_error *err)
     int rc = ve_integrator_dky(sim->ig, t, y, err);
     if (rc != VE_OK)
         return rc;
-    return ve_sample_eval(sim->fn, sim->model, t, y, sim->ref_step0, sim->point_ft, out, err);
+    return sample_cached(sim, t, y, sim->ref_step0, out, err);
 }
 
 int ve_sim_event_info(const ve_sim *sim, int *info, int n)
@@ -373,8 +421,7 @@ int ve_sim_sample_now(ve_sim *sim, ve_sample *out, ve_error *err)
 {
     if (!sim || !out || !sim->fn)
         return ve_error_set(err, VE_ERR_ARG, "simulation: no model");
-    return ve_sample_eval(sim->fn, sim->model, sim->t, sim->x, sim->ref_cont, sim->point_ft,
-                          out, err);
+    return sample_cached(sim, sim->t, sim->x, sim->ref_cont, out, err);
 }
 
 int ve_sim_stats(ve_sim *sim, ve_integrator_stats *st, ve_error *err)
