@@ -54,6 +54,23 @@ static double limit_angle(double a, double amax)
     return clampd(a, -amax, amax);
 }
 
+/* The angle of attack of a flow (w, u), continuous for reversed flow: atan2 jumps from
+ * +180 to -180 deg when w changes sign with u < 0, and clamping it at +-90 deg would
+ * leave a jump of 180 deg in the forces there (a tumbling aircraft then chatters on it
+ * and CVODE crawls). Beyond +-90 deg the angle is mirrored, a -> sign(a)(180 - |a|), the
+ * flat-plate symmetry C_N(180 - a) = C_N(a) the tables' +-90 deg ends carry; then it is
+ * limited to +-amax (docs/aircraft-model.md). */
+static double flow_angle(double w, double u, double amax)
+{
+    const double pi = 3.14159265358979323846;
+    double a = atan2(w, u);
+    if (a > 0.5 * pi)
+        a = pi - a;
+    else if (a < -0.5 * pi)
+        a = -pi - a;
+    return clampd(a, -amax, amax);
+}
+
 /* The wing halves' C_N,max factor at Mach number mach (vtolesc/aircraft.h). */
 static double cn_max_factor(const ve_ac_mach *mc, double mach)
 {
@@ -185,17 +202,17 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
 
     /* 2. aerodynamic angles (Section VII) */
     const double yf = gm->fan_arm_y_ft, xnf = gm->nose_fan_arm_x_ft;
-    const double alpha = limit_angle(atan2(w, u), lim->alpha_max_rad);
+    const double alpha = flow_angle(w, u, lim->alpha_max_rad);
     const double beta = limit_angle(atan2(v, sqrt(u * u + w * w)), lim->beta_max_rad);
     double alpha_s[2];
-    alpha_s[VE_RIGHT] = limit_angle(atan2(w + p * yf, u - r * yf), lim->alpha_max_rad);
-    alpha_s[VE_LEFT] = limit_angle(atan2(w - p * yf, u + r * yf), lim->alpha_max_rad);
-    const double alpha_nf = limit_angle(atan2(w - xnf * q, u), lim->alpha_max_rad);
+    alpha_s[VE_RIGHT] = flow_angle(w + p * yf, u - r * yf, lim->alpha_max_rad);
+    alpha_s[VE_LEFT] = flow_angle(w - p * yf, u + r * yf, lim->alpha_max_rad);
+    const double alpha_nf = flow_angle(w - xnf * q, u, lim->alpha_max_rad);
     /* the same without the roll-rate term: the wing-body roll damping is C_lp (Section
      * XIII), so the conventional share of the alpha parts must not damp roll again */
     double alpha_s0[2];
-    alpha_s0[VE_RIGHT] = limit_angle(atan2(w, u - r * yf), lim->alpha_max_rad);
-    alpha_s0[VE_LEFT] = limit_angle(atan2(w, u + r * yf), lim->alpha_max_rad);
+    alpha_s0[VE_RIGHT] = flow_angle(w, u - r * yf, lim->alpha_max_rad);
+    alpha_s0[VE_LEFT] = flow_angle(w, u + r * yf, lim->alpha_max_rad);
 
     /* 3. mass properties */
     const ve_ac_mass *ms = &d->mass;

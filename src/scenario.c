@@ -49,6 +49,7 @@ void ve_scenario_init(ve_scenario *s)
     ve_solver_options_default(&s->solver);
     s->solver.rtol = VE_SCN_RTOL;
     s->solver.atol = VE_SCN_ATOL;
+    s->solver.max_steps = VE_SCN_MAX_STEPS;
 }
 
 /* direction names per kind; NULL: the kind takes no direction */

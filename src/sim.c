@@ -48,6 +48,7 @@ struct ve_sim {
     void *stepuser;
     double t_step0;             /* start of the last accepted step */
     double ref_step0[3];        /* continuous-angle reference at its start */
+    long nsteps;                /* accepted steps since ve_sim_start (step budget) */
     int cache_valid;            /* the last evaluation (see the top of the file) */
     double cache_t;
     double cache_y[VE_NSTATE];
@@ -293,6 +294,7 @@ int ve_sim_start(ve_sim *sim, double t0, const double x0[VE_NSTATE], ve_error *e
         sim->x[VE_X_Q0 + i] = q[i] / qn;
     sim->t = t0;
     sim->t_grid0 = t0;
+    sim->nsteps = 0;
     sim->next_out = 0;
     double a[9];
     ve_dcm_from_quat(sim->x + VE_X_Q0, a);
@@ -346,6 +348,11 @@ int ve_sim_advance(ve_sim *sim, double t_stop, ve_error *err)
         }
         sim->t_step0 = sim->t;
         memcpy(sim->ref_step0, sim->ref_cont, sizeof sim->ref_step0);
+        if (++sim->nsteps > sim->opt.max_steps && sim->opt.method != VE_METHOD_RK4)
+            return ve_error_set(err, VE_ERR_SOLVER,
+                                "at t = %.9g s: step budget exhausted (%ld steps since the "
+                                "start, solver.max_steps): the solution is chattering on a "
+                                "discontinuity or diverging", tnew, sim->opt.max_steps);
         if (sim->outfn && sim->out_dt > 0.0) {
             const double eps = 1e-9 * (1.0 + fabs(tnew));
             for (;;) {

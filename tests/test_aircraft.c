@@ -219,11 +219,11 @@ START_TEST(symmetric_no_lateral_motion)
 }
 END_TEST
 
-static void forces_at(ve_aircraft *ac, double kt, double alpha, double out6[6])
+/* Forces and moments (6) at body velocity uvw, attitude eul, 200 ft. */
+static void forces_uvw(ve_aircraft *ac, const double uvw[3], const double eul[3],
+                       double out6[6])
 {
-    const double v = kt * FPS_PER_KT;
-    const double uvw[3] = {v * cos(alpha), 0, v * sin(alpha)}, z[3] = {0, 0, 0},
-                 eul[3] = {0, alpha, 0};
+    const double z[3] = {0, 0, 0};
     double x[VE_NSTATE];
     ve_state_init(x, uvw, z, eul, 0, 0, 200.0);
     ve_force_input in;
@@ -233,6 +233,13 @@ static void forces_at(ve_aircraft *ac, double kt, double alpha, double out6[6])
     ck_assert_int_eq(ve_aircraft_forces(ac, &in, &out, NULL), VE_OK);
     memcpy(out6, out.force_lbf, 3 * sizeof(double));
     memcpy(out6 + 3, out.moment_ftlbf, 3 * sizeof(double));
+}
+
+static void forces_at(ve_aircraft *ac, double kt, double alpha, double out6[6])
+{
+    const double v = kt * FPS_PER_KT;
+    const double uvw[3] = {v * cos(alpha), 0, v * sin(alpha)}, eul[3] = {0, alpha, 0};
+    forces_uvw(ac, uvw, eul, out6);
 }
 
 START_TEST(continuity_across_pof_fades)
@@ -258,6 +265,34 @@ START_TEST(continuity_across_pof_fades)
         memcpy(prev, f, sizeof f);
     }
     ck_assert_msg(crossed, "the sweep never entered the POF1 fade");
+}
+END_TEST
+
+/* Reversed flow: with u < 0, atan2(w, u) jumps by 360 deg where w changes sign. The
+ * forces must not jump there (a tumbling aircraft would chatter on it); they must be
+ * continuous in w through 0, and equal on both sides of alpha = +-90 deg. */
+START_TEST(continuity_in_reversed_flow)
+{
+    ve_aircraft ac;
+    ve_trim_result r;
+    trim_at(&ac, 300.0, 200.0, 1.0, VE_TRIM_CONVENTIONAL, &r);
+    const double W = data->mass.weight_lbf;
+    static const double U[] = {-150.0, -20.0, 0.0, 20.0};
+    for (size_t k = 0; k < sizeof U / sizeof U[0]; ++k) {
+        double prev[6];
+        int first = 1;
+        for (int i = -50; i <= 50; ++i) {
+            const double z[3] = {0, 0, 0}, uvw[3] = {U[k], 0.0, 0.02 * i};
+            double f[6];
+            forces_uvw(&ac, uvw, z, f);
+            for (int j = 0; !first && j < 6; ++j)
+                ck_assert_msg(fabs(f[j] - prev[j]) < 2e-3 * W,
+                              "jump in component %d at u = %g, w = %g: %g", j, U[k], 0.02 * i,
+                              f[j] - prev[j]);
+            memcpy(prev, f, sizeof f);
+            first = 0;
+        }
+    }
 }
 END_TEST
 
@@ -325,6 +360,7 @@ int main(void)
     tcase_add_test(tc, trimmed_state_stays_trimmed);
     tcase_add_test(tc, symmetric_no_lateral_motion);
     tcase_add_test(tc, continuity_across_pof_fades);
+    tcase_add_test(tc, continuity_in_reversed_flow);
     tcase_add_test(tc, vtol_tends_to_conventional);
     tcase_add_test(tc, trim_failure_reported);
     suite_add_tcase(s, tc);

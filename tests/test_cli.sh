@@ -106,5 +106,44 @@ expect_rc 2 "severity out of range" "$BIN" run "$TMP/bad-sev.yaml"
 expect_err "bad-sev.yaml:3" "severity error names file and line"
 expect_rc 2 "metrics for a body file" "$BIN" run "$SRC/sweeps/bodies/tumbling-brick.yaml" --metrics "$TMP/x.json"
 
+# ---- calibrate ----------------------------------------------------------------------
+expect_rc 0 "calibrate --help" "$BIN" calibrate --help
+grep -q -- "--check" "$TMP/stdout.txt" && ok || bad "calibrate --help documents --check"
+expect_rc 2 "calibrate without a file" "$BIN" calibrate
+expect_rc 2 "calibrate unknown option" "$BIN" calibrate "$SRC/sweeps/calibration/xv5a.yaml" --bogus
+expect_err "unknown option '--bogus'" "calibrate names the bad option"
+expect_rc 2 "calibrate bad maxeval" "$BIN" calibrate "$SRC/sweeps/calibration/xv5a.yaml" --maxeval 0
+expect_err "\[1, 100000\]" "calibrate maxeval range"
+expect_rc 0 "calibrate --check on the default aircraft" "$BIN" calibrate \
+  "$SRC/sweeps/calibration/xv5a.yaml" --check
+grep -q "every target met" "$TMP/stdout.txt" && ok || bad "default aircraft meets every target"
+obj_cal=$(awk '/^objective/ {print $2}' "$TMP/stdout.txt")
+"$BIN" calibrate "$SRC/sweeps/calibration/xv5a.yaml" --check \
+  --aircraft "$SRC/data/xv5a-reconstructed.yaml" >"$TMP/stdout.txt" 2>"$TMP/stderr.txt"
+obj_raw=$(awk '/^objective/ {print $2}' "$TMP/stdout.txt")
+awk -v a="$obj_cal" -v b="$obj_raw" 'BEGIN { exit !(a + 0 < b + 0) }' && ok \
+  || bad "calibrated objective $obj_cal not below the reconstructed data's $obj_raw"
+printf 'base: nope.yaml\nparameters: []\n' >"$TMP/cal.yaml"
+expect_rc 2 "calibration file error" "$BIN" calibrate "$TMP/cal.yaml" --check
+expect_err "cal.yaml:2: parameters" "calibration error names file, line and key"
+# the fit itself, small: one parameter from a wrong start, output to the scratch dir
+cat >"$TMP/fit.yaml" <<EOF2
+base: $SRC/data/xv5a.yaml
+output: $TMP/fit-data.yaml
+report: $TMP/fit.md
+maxeval: 30
+parameters:
+  - {key: limits.aileron_max_rad, op: set, start: 0.25, min: 0.12, max: 0.26, why: test}
+targets:
+  - {case: $SRC/sweeps/report/600kt-aileron-hardover.yaml, metric: t_bank90_s, value: 0.7,
+     tol: 0.05, source: test}
+EOF2
+expect_rc 0 "calibrate fit" "$BIN" calibrate "$TMP/fit.yaml"
+grep -q "^base: " "$TMP/fit-data.yaml" && grep -q "limits.aileron_max_rad, set:" "$TMP/fit-data.yaml" \
+  && ok || bad "overlay written: $(cat "$TMP/fit-data.yaml" 2>/dev/null | head -5)"
+grep -q "| yes |" "$TMP/fit.md" && ok || bad "report shows the target met"
+expect_rc 0 "the fitted overlay runs" "$BIN" run "$SRC/sweeps/report/600kt-aileron-hardover.yaml" \
+  --out "$TMP/f.csv" --metrics "$TMP/f.json"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

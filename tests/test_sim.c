@@ -17,17 +17,22 @@ typedef struct roll_model {
     int reversed;       /* moment reversed: a discontinuity the driver switches */
 } roll_model;
 
-static int roll_fn(void *model, const ve_force_input *in, ve_force_output *out, ve_error *err)
+/* A 1-slug body held up against gravity (no translation to worry about). */
+static void held_body(const ve_force_input *in, ve_force_output *out)
 {
-    const roll_model *m = (const roll_model *)model;
     out->mass.mass_slug = 1.0;
     out->mass.ixx_slugft2 = 2.0;
     out->mass.iyy_slugft2 = 3.0;
     out->mass.izz_slugft2 = 4.0;
-    /* hold the body up: no translation to worry about */
     out->force_lbf[2] = -VE_G0_FPS2 * in->dcm[8];
     out->force_lbf[1] = -VE_G0_FPS2 * in->dcm[7];
     out->force_lbf[0] = -VE_G0_FPS2 * in->dcm[6];
+}
+
+static int roll_fn(void *model, const ve_force_input *in, ve_force_output *out, ve_error *err)
+{
+    const roll_model *m = (const roll_model *)model;
+    held_body(in, out);
     out->moment_ftlbf[0] = m->reversed ? -m->l_ftlbf : m->l_ftlbf;
     if (m->fail_after_s > 0 && in->t_s > m->fail_after_s)
         return ve_error_set(err, VE_ERR_MODEL, "roll model: table out of range");
@@ -177,6 +182,42 @@ START_TEST(model_failure_reported)
 }
 END_TEST
 
+/* A moment that switches sign with the roll rate (a relay) makes the state slide on p = 0
+ * with CVODE's steps shrinking to nothing: the run must end with the step budget, not
+ * hang, and say why. */
+static int relay_fn(void *model, const ve_force_input *in, ve_force_output *out,
+                    ve_error *err)
+{
+    (void)model;
+    (void)err;
+    held_body(in, out);
+    out->moment_ftlbf[0] = in->pqr_rad_s[0] > 0.0 ? -100.0 : 100.0;
+    return VE_OK;
+}
+
+START_TEST(step_budget_ends_chatter)
+{
+    ve_error err;
+    ve_sim *sim = ve_sim_create(&err);
+    ve_solver_options opt;
+    ve_solver_options_default(&opt);
+    opt.max_steps = 2000;
+    ck_assert_int_eq(ve_sim_set_solver(sim, &opt, &err), VE_OK);
+    ve_sim_set_model(sim, relay_fn, NULL);
+    start_level(sim, &err);
+    const int rc = ve_sim_advance(sim, 5.0, &err);
+    ck_assert_int_eq(rc, VE_ERR_SOLVER);
+    ck_assert_msg(strstr(err.msg, "step budget") != NULL, "msg: %s", err.msg);
+    ck_assert_msg(strstr(err.msg, "2000") != NULL, "msg: %s", err.msg);
+    ck_assert(ve_sim_time(sim) < 5.0);
+    /* the budget counts from the start: a fresh start runs again */
+    ve_sim_set_model(sim, roll_fn, &(roll_model){.l_ftlbf = 1.0});
+    start_level(sim, &err);
+    ck_assert_int_eq(ve_sim_advance(sim, 2.0, &err), VE_OK);
+    ve_sim_free(sim);
+}
+END_TEST
+
 START_TEST(output_callback_stops)
 {
     ve_error err;
@@ -246,6 +287,7 @@ int main(void)
     tcase_add_test(tc, restart_after_discontinuity);
     tcase_add_test(tc, model_failure_reported);
     tcase_add_test(tc, output_callback_stops);
+    tcase_add_test(tc, step_budget_ends_chatter);
     tcase_add_test(tc, reuse_bit_identical);
     tcase_add_test(tc, argument_errors);
     suite_add_tcase(s, tc);

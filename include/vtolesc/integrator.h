@@ -35,7 +35,8 @@ typedef struct ve_solver_options {
     double atol;           /* absolute tolerance on every state, default 1e-9 */
     double max_step_s;     /* 0 = no limit (default) */
     double rk4_step_s;     /* RK4 step, default 1e-3 s */
-    long max_steps;        /* per call to advance, default 100000 */
+    long max_steps;        /* CVODE steps per run (ve_sim: since ve_sim_start; the
+                            * integrator alone: per call), default 100000 */
 } ve_solver_options;
 
 /* Documented defaults (see above). */

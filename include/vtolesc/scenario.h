@@ -56,6 +56,10 @@ extern "C" {
  * < 0.02 g against 1e-8/1e-9, at half the cost (docs/metrics.md). */
 #define VE_SCN_RTOL 1e-6
 #define VE_SCN_ATOL 1e-8
+/* Step budget of a scenario run (a 3-s report case takes 300-1,500 steps): a run that
+ * chatters on a discontinuity or diverges ends as integration_failed with the reason,
+ * instead of holding a sweep thread for minutes. */
+#define VE_SCN_MAX_STEPS 20000
 
 typedef struct ve_scenario {
     char name[VE_SCN_PATH_LEN];      /* the file it came from (messages) */
