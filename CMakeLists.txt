@@ -71,6 +71,7 @@ set(VTOLESC_SOURCES
 )
 list(APPEND VTOLESC_SOURCES src/sweep.c)
 list(APPEND VTOLESC_SOURCES src/sweeprun.c)   # the sweep driver (needs sweep.c)
+list(APPEND VTOLESC_SOURCES src/worst.c)      # worst-case search (needs sweep.c)
 
 set(VTOLESC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
     -Wmissing-prototypes -Wno-unused-parameter)
@@ -107,7 +108,8 @@ set_target_properties(vtolesc_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVER
 # ---- command-line tool ---------------------------------------------------------
 add_executable(vtolesc src/cli/main.c src/cli/cmd_run.c src/cli/cmd_trim.c
                src/cli/cmd_screen.c src/cli/cmd_sweep.c src/cli/cmd_table.c
-               src/cli/cmd_calibrate.c)
+               src/cli/cmd_calibrate.c src/cli/cli_util.c)
+target_sources(vtolesc PRIVATE src/cli/cmd_worst.c)
 target_include_directories(vtolesc PRIVATE src/cli)
 target_compile_options(vtolesc PRIVATE ${VTOLESC_WARNINGS})
 target_compile_definitions(vtolesc PRIVATE VTOLESC_VERSION="${PROJECT_VERSION}"
@@ -127,6 +129,10 @@ add_executable(bench_sweep bench/bench_sweep.c)
 target_compile_options(bench_sweep PRIVATE ${VTOLESC_WARNINGS})
 target_compile_definitions(bench_sweep PRIVATE VTOLESC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(bench_sweep PRIVATE vtolesc_static)
+add_executable(bench_worst bench/bench_worst.c)
+target_compile_options(bench_worst PRIVATE ${VTOLESC_WARNINGS})
+target_compile_definitions(bench_worst PRIVATE VTOLESC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(bench_worst PRIVATE vtolesc_static)
 
 install(TARGETS vtolesc vtolesc_shared vtolesc_static)
 install(DIRECTORY include/vtolesc DESTINATION include)
@@ -139,6 +145,7 @@ if(VTOLESC_BUILD_TESTS)
   set(VTOLESC_TESTS atmosphere rigidbody integrator bodyfile sim aircraftfile metrics scenario screen aircraft adjust calibration)
   list(APPEND VTOLESC_TESTS sweep)
   list(APPEND VTOLESC_TESTS sweeprun)
+  list(APPEND VTOLESC_TESTS worst)
   foreach(name ${VTOLESC_TESTS})
     add_executable(test_${name} tests/test_${name}.c)
     target_include_directories(test_${name} PRIVATE tests src)

@@ -230,6 +230,10 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
     double t00[2] = {0.0, 0.0}, qs[2] = {qa, qa}, t00nf = 0.0, qsnf = qa, tj = 0.0;
     double pf = 0.0;
     int iters = 0;
+    /* warm starts of the thrust solves: a probe (output-only) evaluation works on a copy */
+    double guess_copy[3];
+    memcpy(guess_copy, ac->qs_guess_psf, sizeof guess_copy);
+    double *guess = in->probe ? guess_copy : ac->qs_guess_psf;
     if (c->mode == VE_MODE_VTOL) {
         pf = fmax(0.0, ve_poly2_eval(&pr->fan_power_ftlbf_s, ng)) * md->power_factor;
         for (int s = 0; s < 2; ++s) {
@@ -238,7 +242,7 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
             wing_ratio_ctx wc = {&d->fan, c->vector_rad[s], c->stagger_rad[s]};
             int it = 0;
             const double qsf = solve_qs(pf, half_area, rho, pr->fan_cp0, qa, wing_ratio, &wc,
-                                        &ac->qs_guess_psf[s], &it);
+                                        &guess[s], &it);
             iters += it;
             t00[s] = half_area * (qsf - qa) * md->fan_thrust_factor[s];
             qs[s] = qa + t00[s] / half_area;
@@ -248,7 +252,7 @@ int ve_aircraft_forces(void *model, const ve_force_input *in, ve_force_output *o
         if (md->nose_fan_factor > 0.0) {
             int it = 0;
             const double qsf = solve_qs(pnf, gm->nose_fan_area_ft2, rho, pr->nose_fan_cp0, qa,
-                                        nose_ratio, &d->nose, &ac->qs_guess_psf[2], &it);
+                                        nose_ratio, &d->nose, &guess[2], &it);
             iters += it;
             t00nf = gm->nose_fan_area_ft2 * (qsf - qa) * md->nose_fan_factor;
             qsnf = qa + t00nf / gm->nose_fan_area_ft2;

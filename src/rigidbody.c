@@ -95,6 +95,7 @@ void ve_force_input_from_state(double t_s, const double *x, ve_force_input *in)
 {
     in->t_s = t_s;
     in->x = x;
+    in->probe = 0;
     in->uvw_fps[0] = x[VE_X_U];
     in->uvw_fps[1] = x[VE_X_V];
     in->uvw_fps[2] = x[VE_X_W];

@@ -145,11 +145,12 @@ void ve_state_init(double x[VE_NSTATE], const double uvw[3], const double pqr[3]
 }
 
 /* One model evaluation followed by the equations of motion. */
-static int evaluate(ve_force_fn fn, void *model, double t, const double *x,
-                    ve_force_input *in, ve_force_output *out, ve_eom_result *res,
-                    ve_error *err)
+static int evaluate_as(ve_force_fn fn, void *model, double t, const double *x, int probe,
+                       ve_force_input *in, ve_force_output *out, ve_eom_result *res,
+                       ve_error *err)
 {
     ve_force_input_from_state(t, x, in);
+    in->probe = probe;
     memset(out, 0, sizeof *out);
     int rc = fn(model, in, out, err);
     if (rc != VE_OK)
@@ -189,6 +190,13 @@ static void assemble(double t, const double *x, const ve_force_input *inp,
     memcpy(s->pqr_dot_rad_s2, res.pqr_dot_rad_s2, sizeof s->pqr_dot_rad_s2);
     memcpy(s->n_cg_g, res.n_cg_g, sizeof s->n_cg_g);
     ve_load_factor_at(&in, &res, point_ft, s->n_point_g);
+}
+
+static int evaluate(ve_force_fn fn, void *model, double t, const double *x,
+                    ve_force_input *in, ve_force_output *out, ve_eom_result *res,
+                    ve_error *err)
+{
+    return evaluate_as(fn, model, t, x, 0, in, out, res, err);
 }
 
 int ve_sample_eval(ve_force_fn fn, void *model, double t, const double *x,
@@ -256,9 +264,24 @@ static void update_ref(ve_sim *sim, const double *x)
     ve_euler_continuous(e, sim->ref_cont, sim->ref_cont);
 }
 
+/* An output row: from the cache when it holds (t, x), else a probe evaluation that is
+ * not cached and changes no model state, so a run's results do not depend on whether
+ * (or how often) it writes a time history. */
 static int emit(ve_sim *sim, double t, const double *x, ve_error *err)
 {
-    int rc = sample_cached(sim, t, x, sim->ref_cont, &sim->scratch, err);
+    int rc = VE_OK;
+    if (sim->cache_valid && sim->cache_t == t &&
+        memcmp(sim->cache_y, x, sizeof sim->cache_y) == 0) {
+        assemble(t, x, &sim->cache_in, &sim->cache_out, &sim->cache_res, sim->ref_cont,
+                 sim->point_ft, &sim->scratch);
+    } else {
+        ve_force_input in;
+        ve_eom_result res;
+        rc = evaluate_as(sim->fn, sim->model, t, x, 1, &in, &sim->scratch.forces, &res, err);
+        if (rc == VE_OK)
+            assemble(t, x, &in, &sim->scratch.forces, &res, sim->ref_cont, sim->point_ft,
+                     &sim->scratch);
+    }
     if (rc != VE_OK)
         return ve_error_prefix(err, "output at t = %g s: ", t);
     memcpy(sim->ref_cont, sim->scratch.euler_cont_rad, sizeof sim->ref_cont);

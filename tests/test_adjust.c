@@ -8,7 +8,8 @@
  * key, the result and the allowed range), unknown groups/keys/elements, overlay files
  * (relative base, nesting, errors with file:line:key), scenario adjust applied only to
  * the runner's copy, a run ended at stop_load_g with status "breakup" and metrics up to
- * then, and runner reuse giving bit-identical results.
+ * then, runner reuse giving bit-identical results, and metrics bit-identical with and
+ * without a time history (at any output interval).
  *
  * SPDX-License-Identifier: GPL-3.0-or-later
  */
@@ -319,6 +320,42 @@ START_TEST(t_breakup_stop)
 }
 END_TEST
 
+/* Writing a time history never changes a run's results: output rows are probe
+ * evaluations that leave the model's warm starts alone (bit-identical metrics). */
+START_TEST(t_output_independent)
+{
+    static const char *const cases[] = {"vtol-46kt-wing-fan-loss.yaml",
+                                        "vtol-hover-triple.yaml",
+                                        "600kt-stabilator-hardover.yaml"};
+    ve_aircraft_data *d = malloc(sizeof *d);
+    ck_assert_ptr_nonnull(d);
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        char path[512];
+        snprintf(path, sizeof path, "%s%s", REPORT, cases[i]);
+        ve_scenario s;
+        ve_error err;
+        ve_error_clear(&err);
+        ck_assert_msg(ve_scenario_load(path, &s, &err) == VE_OK, "%s", err.msg);
+        ck_assert_int_eq(ve_scenario_load_aircraft(&s, d, &err), VE_OK);
+        ve_scenario_result a, b, c;
+        ck_assert_int_eq(ve_scenario_run(&s, d, NULL, &a, &err), VE_OK);
+        FILE *f = tmpfile();
+        ck_assert_ptr_nonnull(f);
+        ck_assert_int_eq(ve_scenario_run(&s, d, f, &b, &err), VE_OK);
+        s.output_interval_s = 0.0037;  /* another grid */
+        ck_assert_int_eq(ve_scenario_run(&s, d, f, &c, &err), VE_OK);
+        fclose(f);
+        ck_assert_msg(b.rows > 100 && c.rows > b.rows, "%s: rows %ld %ld", cases[i], b.rows,
+                      c.rows);
+        ck_assert_msg(memcmp(&a.metrics, &b.metrics, sizeof a.metrics) == 0,
+                      "%s: metrics change with a time history", cases[i]);
+        ck_assert_msg(memcmp(&a.metrics, &c.metrics, sizeof a.metrics) == 0,
+                      "%s: metrics change with the output interval", cases[i]);
+    }
+    free(d);
+}
+END_TEST
+
 static Suite *adjust_suite(void)
 {
     Suite *s = suite_create("adjust");
@@ -331,6 +368,7 @@ static Suite *adjust_suite(void)
     tcase_add_test(tc, t_overlay_files);
     tcase_add_test(tc, t_scenario_adjust_and_runner);
     tcase_add_test(tc, t_breakup_stop);
+    tcase_add_test(tc, t_output_independent);
     suite_add_tcase(s, tc);
     return s;
 }

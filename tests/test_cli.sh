@@ -145,5 +145,27 @@ grep -q "| yes |" "$TMP/fit.md" && ok || bad "report shows the target met"
 expect_rc 0 "the fitted overlay runs" "$BIN" run "$SRC/sweeps/report/600kt-aileron-hardover.yaml" \
   --out "$TMP/f.csv" --metrics "$TMP/f.json"
 
+# ---- worst ----------------------------------------------------------------------------
+expect_rc 0 "worst --help" "$BIN" worst --help
+grep -q -- "--seed" "$TMP/stdout.txt" && ok || bad "worst --help documents --seed"
+expect_rc 2 "worst without a file" "$BIN" worst
+expect_rc 2 "worst bad --maxeval" "$BIN" worst "$SRC/sweeps/worst/conv-cockpit-g.yaml" --maxeval x
+expect_err "expected an integer" "worst names the bad value"
+printf 'name: bad\nscenario: {initial: {airspeed_kt: 600, altitude_ft: 200}}\naxes:\n  - {field: initial.airspeed_kt, uniform: [300, 650]}\nobjective: {minimize: t_bank91_s}\n' >"$TMP/bad-worst.yaml"
+expect_rc 2 "worst unknown metric" "$BIN" worst "$TMP/bad-worst.yaml" --out "$TMP/bw"
+expect_err "bad-worst.yaml:5" "worst error names file and line"
+# a small search, then its worst case replayed to the same objective
+expect_rc 0 "worst small search" "$BIN" worst "$SRC/sweeps/worst/conv-cockpit-g.yaml" \
+  --starts 1 --maxeval 6 --quiet --out "$TMP/w"
+for f in worst.yaml worst.json ranking.csv history.csv; do
+  [ -s "$TMP/w/$f" ] && ok || bad "worst wrote $f"
+done
+expect_rc 0 "worst.yaml replays" "$BIN" run "$TMP/w/worst.yaml" --out "$TMP/w/r.csv" \
+  --metrics "$TMP/w/r.json"
+want=$(awk -F, 'NR == 2 {print $6}' "$TMP/w/ranking.csv")
+got=$(grep -A3 '"cockpit"' "$TMP/w/r.json" | awk -F: '/"nz_g"/ {gsub(/[ ,\t]/, "", $2); print $2}')
+awk -v a="$want" -v b="$got" 'BEGIN { d = a - (b < 0 ? -b : b); exit !(d < 1e-9 && d > -1e-9) }' \
+  && ok || bad "replayed peak cockpit n_z $got, search $want"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -62,6 +62,10 @@ typedef struct ve_force_input {
     double euler_rad[3];      /* roll phi, pitch theta, yaw psi (report's definitions) */
     double altitude_ft;
     double airspeed_fps;      /* |V| relative to still air */
+    int probe;                /* 1: an evaluation for output only (a time-history row):
+                               * the model must not change any state later evaluations
+                               * depend on (warm starts), so that writing a time history
+                               * never changes a run's results */
 } ve_force_input;
 
 /* What the model returns. Forces exclude gravity (the core adds m g a_3j). The

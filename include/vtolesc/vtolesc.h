@@ -24,5 +24,6 @@
 #include "vtolesc/sweep.h"
 #include "vtolesc/sweeprun.h"
 #include "vtolesc/fsutil.h"
+#include "vtolesc/worst.h"
 
 #endif

@@ -15,6 +15,11 @@ int ve_cli_screen(int argc, char **argv);
 int ve_cli_sweep(int argc, char **argv);
 int ve_cli_table(int argc, char **argv);
 int ve_cli_calibrate(int argc, char **argv);
+/* An integer option value in [lo, hi]; otherwise prints "PROG: OPT 'S': expected an
+ * integer in [lo, hi]" and returns -1. */
+int ve_cli_parse_long(const char *prog, const char *opt, const char *s, long lo, long hi,
+                      long *out);
+int ve_cli_worst(int argc, char **argv);
 
 /* Shared by cmd_sweep.c, cmd_table.c and sweep_mpi.c (the sweep driver's CLI side). */
 #include <signal.h>

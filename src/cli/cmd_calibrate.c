@@ -116,14 +116,8 @@ int ve_cli_calibrate(int argc, char **argv)
             } else if (strcmp(a, "--aircraft") == 0) {
                 aircraft = v;
             } else {
-                char *end = NULL;
-                errno = 0;
-                maxeval = strtol(v, &end, 10);
-                if (errno || !end || *end || maxeval < 1 || maxeval > 100000) {
-                    fprintf(stderr, "vtolesc calibrate: --maxeval '%s': expected an integer "
-                                    "in [1, 100000]\n", v);
+                if (ve_cli_parse_long("vtolesc calibrate", a, v, 1, 100000, &maxeval) != 0)
                     return VE_EXIT_USAGE;
-                }
             }
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "vtolesc calibrate: unknown option '%s' (see --help)\n", a);

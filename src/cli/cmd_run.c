@@ -3,7 +3,8 @@
  * file or a scenario file (the top-level keys tell which), stream the time history as
  * CSV and, for scenarios, write the crew-escape metrics as JSON.
  * The default outputs are out/<file stem>.csv (and .json); where they went is printed on
- * stderr. Exit: 0 ok, 1 the run failed (trim or integration; what was written is kept),
+ * stderr. Exit: 0 ok (also a run ended at structural break-up, status "breakup"),
+ * 1 the run failed (trim or integration; what was written is kept),
  * 2 bad usage or bad input.
  * SPDX-License-Identifier: GPL-3.0-or-later
  */
@@ -107,8 +108,10 @@ static int run_scenario(const char *in, const char *out, const char *mout, int q
         code = VE_EXIT_FAIL;
         goto done;
     }
-    code = strcmp(res->status, "ok") == 0 ? VE_EXIT_OK : VE_EXIT_FAIL;
-    if (code != VE_EXIT_OK)
+    /* a break-up is an outcome of the flight, not a failure of the run: exit 0 */
+    const int breakup = strcmp(res->status, "breakup") == 0;
+    code = strcmp(res->status, "ok") == 0 || breakup ? VE_EXIT_OK : VE_EXIT_FAIL;
+    if (code != VE_EXIT_OK || breakup)
         fprintf(stderr, "vtolesc run: %s: %s: %s\n", in, res->status, res->reason);
     if (!quiet)
         fprintf(stderr, "vtolesc run: %s: %s, trimmed %s at %.1f kt, %ld rows -> %s, metrics -> %s\n",

@@ -260,20 +260,6 @@ static void sweep_usage(FILE *fp)
     );
 }
 
-static int parse_long_arg(const char *opt, const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    errno = 0;
-    const long v = strtol(s, &end, 10);
-    if (errno || end == s || *end || v < lo || v > hi) {
-        fprintf(stderr, "vtolesc sweep: %s: '%s' is not an integer in [%ld, %ld]\n", opt, s,
-                lo, hi);
-        return -1;
-    }
-    *out = v;
-    return 0;
-}
-
 int ve_cli_sweep(int argc, char **argv)
 {
     const char *in = NULL, *dir = NULL;
@@ -295,12 +281,12 @@ int ve_cli_sweep(int argc, char **argv)
             if (strcmp(a, "--out") == 0 || strcmp(a, "-o") == 0)
                 dir = v;
             else if (strcmp(a, "--threads") == 0 || strcmp(a, "-j") == 0) {
-                if (parse_long_arg(a, v, 1, 4096, &threads))
+                if (ve_cli_parse_long("vtolesc sweep", a, v, 1, 4096, &threads))
                     return VE_EXIT_USAGE;
             } else if (strcmp(a, "--limit") == 0) {
-                if (parse_long_arg(a, v, 1, VE_SWEEP_MAX_SAMPLES, &limit))
+                if (ve_cli_parse_long("vtolesc sweep", a, v, 1, VE_SWEEP_MAX_SAMPLES, &limit))
                     return VE_EXIT_USAGE;
-            } else if (parse_long_arg(a, v, 1, VE_SWEEPRUN_MAX_CHUNK, &chunk)) {
+            } else if (ve_cli_parse_long("vtolesc sweep", a, v, 1, VE_SWEEPRUN_MAX_CHUNK, &chunk)) {
                 return VE_EXIT_USAGE;
             }
         } else if (strcmp(a, "--resume") == 0) {

@@ -571,13 +571,12 @@ int ve_cli_table(int argc, char **argv)
             }
             dir = argv[++i];
         } else if (strcmp(a, "--threads") == 0 || strcmp(a, "-j") == 0) {
-            char *end;
-            if (i + 1 >= argc || (errno = 0, threads = strtol(argv[i + 1], &end, 10), errno) ||
-                *end || threads < 1 || threads > 4096) {
+            if (i + 1 >= argc) {
                 fprintf(stderr, "vtolesc table: --threads needs an integer in [1, 4096]\n");
                 return VE_EXIT_USAGE;
             }
-            ++i;
+            if (ve_cli_parse_long("vtolesc table", a, argv[++i], 1, 4096, &threads) != 0)
+                return VE_EXIT_USAGE;
         } else if (strcmp(a, "--resume") == 0) {
             resume = 1;
         } else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {

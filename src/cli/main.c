@@ -19,6 +19,7 @@ static const struct {
     {"sweep", ve_cli_sweep, "run a sweep file (threads/MPI): samples.csv, summary.json"},
     {"table", ve_cli_table, "the report's Figs 15-54: run its sweeps, one CSV per figure"},
     {"calibrate", ve_cli_calibrate, "fit uncertain aircraft data to the report's results"},
+    {"worst", ve_cli_worst, "worst-case failure search over a sweep box (NLopt)"},
 };
 
 static void usage(FILE *fp)

@@ -1,0 +1,248 @@
+/*
+ * cmd_worst.c — `vtolesc worst FILE [--threads N] [--out DIR] [--seed S] [--starts N]
+ * [--maxeval N] [--quiet]`: the worst-case failure search (vtolesc/worst.h,
+ * docs/worst.md). Writes DIR/worst.yaml (the worst scenario, replayable with
+ * `vtolesc run`), DIR/worst.json (its metrics), DIR/ranking.csv (each discrete
+ * combination, worst first) and DIR/history.csv (every evaluation); default DIR is
+ * out/worst-<name>. Progress: one line per finished start on stderr (not with --quiet).
+ * Files are written to a temporary name and renamed.
+ * Exit: 0 done, 1 search failed or no feasible point, 2 bad usage or bad input.
+ * SPDX-License-Identifier: GPL-3.0-or-later
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+#include "vtolesc/fsutil.h"
+#include "vtolesc/worst.h"
+
+static void worst_usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: vtolesc worst FILE [--threads N] [--out DIR] [--seed S] [--starts N]\n"
+            "                          [--maxeval N] [--quiet]\n\n"
+            "Search the box of a sweep file (its axes: continuous bounds and discrete\n"
+            "choices) for the worst case of the file's objective: every discrete combination\n"
+            "is searched by seeded NLopt starts (a global algorithm, then a local polish) and\n"
+            "ranked. Format: docs/worst.md.\n\n"
+            "  --threads N   OpenMP threads (default: all); results do not depend on it\n"
+            "  --out DIR     output directory (default: out/worst-<name>)\n"
+            "  --seed S      seed of the starts (default: the file's seed)\n"
+            "  --starts N    starts per combination (default: the file's search.starts)\n"
+            "  --maxeval N   evaluations per start (default: the file's search.maxeval)\n"
+            "  --quiet       no progress lines\n"
+            "  --help        this text\n\n"
+            "writes DIR/worst.yaml (replay: vtolesc run DIR/worst.yaml), DIR/worst.json,\n"
+            "DIR/ranking.csv, DIR/history.csv; plot: analysis/plot_worst.py DIR\n\n"
+            "exit status: 0 done, 1 the search failed or found no feasible point, 2 bad usage\n"
+            "or bad input.\n");
+}
+
+static void progress(const ve_worst_progress *p, void *user)
+{
+    (void)user;
+    fprintf(stderr, "vtolesc worst: [%d/%d] combination %d start %d (%s): %ld evals, best J "
+                    "%.6g (%s), %s, %.1f s\n", p->done, p->total, p->combination, p->start,
+            p->label, p->evals, p->best_J, ve_worst_status_name(p->best_status), p->stop,
+            p->elapsed_s);
+}
+
+typedef enum { W_RANKING, W_HISTORY, W_SCENARIO, W_METRICS } what_t;
+
+typedef struct wctx {
+    const ve_worst *w;
+    const ve_worst_result *res;
+    const ve_metrics *m;
+    const char *status;
+} wctx;
+
+static int write_file(const char *dir, const char *name, what_t what, const wctx *c)
+{
+    char path[4096], tmp[4200];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    ve_error err;
+    ve_error_clear(&err);
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "vtolesc worst: cannot open '%s' for writing: %s\n", tmp,
+                strerror(errno));
+        return -1;
+    }
+    int rc = VE_OK;
+    switch (what) {
+    case W_RANKING: rc = ve_worst_write_ranking(c->w, c->res, f, &err); break;
+    case W_HISTORY: rc = ve_worst_write_history(c->w, c->res, f, &err); break;
+    case W_SCENARIO: rc = ve_worst_write_scenario(c->w, c->res, f, &err); break;
+    case W_METRICS: rc = ve_metrics_write_json(c->m, c->status, f, &err); break;
+    }
+    if (fclose(f) != 0 && rc == VE_OK)
+        rc = ve_error_set(&err, VE_ERR_IO, "close failed: %s", strerror(errno));
+    if (rc == VE_OK && rename(tmp, path) != 0)
+        rc = ve_error_set(&err, VE_ERR_IO, "rename failed: %s", strerror(errno));
+    if (rc != VE_OK) {
+        fprintf(stderr, "vtolesc worst: %s: %s\n", path, err.msg);
+        remove(tmp);
+        return -1;
+    }
+    return 0;
+}
+
+int ve_cli_worst(int argc, char **argv)
+{
+    const char *file = NULL, *out = NULL;
+    long threads = 0, starts = 0, maxeval = 0;
+    int quiet = 0, has_seed = 0;
+    unsigned long long seed = 0;
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            worst_usage(stdout);
+            return VE_EXIT_OK;
+        } else if (strcmp(a, "--quiet") == 0) {
+            quiet = 1;
+        } else if (strcmp(a, "--threads") == 0 || strcmp(a, "--out") == 0 ||
+                   strcmp(a, "--seed") == 0 || strcmp(a, "--starts") == 0 ||
+                   strcmp(a, "--maxeval") == 0) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "vtolesc worst: %s needs a value\n", a);
+                return VE_EXIT_USAGE;
+            }
+            const char *v = argv[++i];
+            if (strcmp(a, "--out") == 0) {
+                out = v;
+            } else if (strcmp(a, "--seed") == 0) {
+                char *end = NULL;
+                errno = 0;
+                seed = strtoull(v, &end, 10);
+                if (errno || !end || *end || v[0] == '-' || v[0] == '\0') {
+                    fprintf(stderr, "vtolesc worst: --seed '%s': expected an unsigned "
+                                    "64-bit integer\n", v);
+                    return VE_EXIT_USAGE;
+                }
+                has_seed = 1;
+            } else if (strcmp(a, "--threads") == 0) {
+                if (ve_cli_parse_long("vtolesc worst", a, v, 1, 1024, &threads) != 0)
+                    return VE_EXIT_USAGE;
+            } else if (strcmp(a, "--starts") == 0) {
+                if (ve_cli_parse_long("vtolesc worst", a, v, 1, 10000, &starts) != 0)
+                    return VE_EXIT_USAGE;
+            } else if (ve_cli_parse_long("vtolesc worst", a, v, 1, 10000000, &maxeval) != 0) {
+                return VE_EXIT_USAGE;
+            }
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "vtolesc worst: unknown option '%s' (see --help)\n", a);
+            return VE_EXIT_USAGE;
+        } else if (!file) {
+            file = a;
+        } else {
+            fprintf(stderr, "vtolesc worst: one search file only (got '%s' too)\n", a);
+            return VE_EXIT_USAGE;
+        }
+    }
+    if (!file) {
+        worst_usage(stderr);
+        return VE_EXIT_USAGE;
+    }
+    ve_error err;
+    ve_error_clear(&err);
+    ve_worst *w = NULL;
+    if (ve_worst_load(file, &w, &err) != VE_OK) {
+        fprintf(stderr, "vtolesc worst: %s\n", err.msg);
+        return VE_EXIT_USAGE;
+    }
+    ve_worst_search *s = ve_worst_search_of(w);
+    if (starts > 0)
+        s->starts = (int)starts;
+    if (maxeval > 0)
+        s->maxeval = maxeval;
+    char dir[4096];
+    if (out)
+        snprintf(dir, sizeof dir, "%s", out);
+    else
+        snprintf(dir, sizeof dir, "out/worst-%s", ve_sweep_name(ve_worst_sweep(w)));
+    if (ve_make_dirs(dir) != 0) {
+        fprintf(stderr, "vtolesc worst: cannot create '%s': %s\n", dir, strerror(errno));
+        ve_worst_free(w);
+        return VE_EXIT_FAIL;
+    }
+    ve_worst_opts o;
+    ve_worst_opts_init(&o);
+    o.threads = (int)threads;
+    o.has_seed = has_seed;
+    o.seed = seed;
+    o.progress = quiet ? NULL : progress;
+    if (!quiet)
+        fprintf(stderr, "vtolesc worst: %s: %d combinations x %d starts x %ld evaluations, "
+                        "%d continuous dimensions\n", file, ve_worst_ncombinations(w),
+                ve_worst_ncontinuous(w) ? s->starts : 1, s->maxeval, ve_worst_ncontinuous(w));
+    ve_worst_result *res = NULL;
+    int rc = ve_worst_run(w, &o, &res, &err);
+    if (rc != VE_OK) {
+        fprintf(stderr, "vtolesc worst: %s\n", err.msg);
+        ve_worst_free(w);
+        return rc == VE_ERR_SOLVER || rc == VE_ERR_NOMEM ? VE_EXIT_FAIL : VE_EXIT_USAGE;
+    }
+    int code = VE_EXIT_OK;
+    wctx c = {w, res, NULL, NULL};
+    if (write_file(dir, "ranking.csv", W_RANKING, &c) != 0 ||
+        write_file(dir, "history.csv", W_HISTORY, &c) != 0)
+        code = VE_EXIT_FAIL;
+    const ve_worst_point *best = ve_worst_best(res);
+    if (!best) {
+        fprintf(stderr, "vtolesc worst: %s: no feasible point found (see %s/history.csv)\n",
+                file, dir);
+        code = VE_EXIT_FAIL;
+    } else {
+        ve_runner *r = ve_runner_create(&err);
+        ve_metrics *m = malloc(sizeof *m);
+        ve_worst_point again;
+        if (r && m && ve_worst_evaluate(w, r, best->value, &again, m, &err) == VE_OK) {
+            c.m = m;
+            c.status = ve_worst_status_name(again.status);
+            if (write_file(dir, "worst.yaml", W_SCENARIO, &c) != 0 ||
+                write_file(dir, "worst.json", W_METRICS, &c) != 0)
+                code = VE_EXIT_FAIL;
+            if (again.J != best->J) {
+                fprintf(stderr, "vtolesc worst: internal error: the worst point re-evaluates "
+                                "to %.17g, not %.17g\n", again.J, best->J);
+                code = VE_EXIT_FAIL;
+            }
+        } else {
+            fprintf(stderr, "vtolesc worst: %s\n", err.msg[0] ? err.msg : "out of memory");
+            code = VE_EXIT_FAIL;
+        }
+        free(m);
+        ve_runner_free(r);
+        printf("worst of %d combinations (%ld evaluations): %s\n", ve_worst_ncombinations(w),
+               ve_worst_total_evals(res),
+               ve_worst_combination_label(w, ve_worst_ranked(res, 0)));
+    }
+    if (best) {
+        const ve_worst_objective *obj = ve_worst_objective_of(w);
+        const ve_sweep *sw = ve_worst_sweep(w);
+        printf("  J = %.10g (%s)\n", best->J, ve_worst_status_name(best->status));
+        for (int t = 0; t < obj->nterms; ++t)
+            printf("  %s %s = %.10g\n", obj->term[t].maximize ? "maximize" : "minimize",
+                   obj->term[t].metric, best->terms[t]);
+        for (int i = 0; i < ve_sweep_naxes(sw); ++i) {
+            const ve_sweep_axis *a = ve_sweep_axis_at(sw, i);
+            const char *lab = ve_sweep_axis_label(sw, i, (int)best->value[i]);
+            if ((a->grid || a->kind == VE_AXIS_CHOICE) && lab)
+                printf("  %-34s %s\n", a->name, lab);
+            else
+                printf("  %-34s %.10g\n", a->name, best->value[i]);
+        }
+        printf("wrote %s/worst.yaml (vtolesc run %s/worst.yaml replays it), worst.json, "
+               "ranking.csv, history.csv\n", dir, dir);
+    }
+    ve_worst_result_free(res);
+    ve_worst_free(w);
+    return code;
+}
