@@ -12,7 +12,7 @@
  * Method: Adams-Moulton with fixed-point iteration is the default for these non-stiff
  * rigid-body/flight problems: no Jacobian, no linear solves, fewest right-hand-side
  * evaluations at the tolerances we use (bench/bench_integrator measures it against
- * BDF+Newton+dense and RK4; docs/integration.md gives the numbers).
+ * BDF+Newton+dense and RK4; docs/design.md, "Integration", gives the numbers).
  *
  * SPDX-License-Identifier: GPL-3.0-or-later
  */

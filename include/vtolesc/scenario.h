@@ -2,7 +2,7 @@
  * vtolesc/scenario.h — scenario files and runs: a trimmed initial condition plus any
  * list of failures (AFFDL-TR-70-1 Section IV), integrated with the crew-escape metrics.
  *
- * Format (YAML; units in the key names; see docs/scenarios.md):
+ * Format (YAML; units in the key names; README.md "Scenario files", docs/metrics.md):
  *   aircraft: default                 # or a path to an aircraft data file
  *   initial: {airspeed_kt: 46, altitude_ft: 200, load_factor_g: 1.0, sideslip_deg: 0.0,
  *             mode: auto, pitch_deg: 0, ng_pct: 100}
