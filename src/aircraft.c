@@ -117,36 +117,44 @@ static double solve_qs(double power, double area, double rho, double cp0, double
      * (tested without logarithms: this is the hot path of every model evaluation) */
     if (qa > 1e-12 && qa * sqrt(qa) * ratio(ctx, 1.0) >= power / k)
         return qa;
-    double ghi = GFUN(hi);
-    for (int grow = 0; ghi < 0.0 && grow < 60; ++grow) {
-        hi += 1.0;
-        ghi = GFUN(hi);
-    }
-    if (ghi < 0.0)
-        return exp(hi);
+    /* the upper end of the bracket is checked (and grown) only when an iterate reaches
+     * it: warm-started solves converge inside it and never pay for the check */
+    int hi_ok = 0;
     double x = (guess && *guess > 0.0) ? log(*guess) : log(qa + qs_static);
-    if (!(x > lo && x < hi))
-        x = 0.5 * (lo + hi);
-    /* Newton with a forward-difference slope (g is smooth and monotone in x; the slope's
-     * O(h) error only makes the last step linear at rate ~1e-7), safeguarded by
-     * bisection of the bracket [lo, hi] */
     for (int it = 0; it < 100; ++it) {
+        if (!hi_ok && !(x < hi)) {
+            double ghi = GFUN(hi);
+            for (int grow = 0; ghi < 0.0 && grow < 60; ++grow) {
+                hi += 1.0;
+                ghi = GFUN(hi);
+            }
+            if (ghi < 0.0)
+                return exp(hi);
+            hi_ok = 1;
+        }
+        if (!(x > lo && x < hi))
+            x = 0.5 * (lo + hi);
         ++*iters;
         const double g = GFUN(x);
-        if (g < 0.0)
+        if (g < 0.0) {
             lo = x;
-        else
+        } else {
             hi = x;
+            hi_ok = 1;
+        }
         if (fabs(g) <= 4e-16 * (1.0 + fabs(target)))
             break;   /* converged to rounding: no slope needed (the warm-started case) */
+        /* Newton with a forward-difference slope (g is smooth and monotone in x; the
+         * slope's O(h) error only makes the last step linear at rate ~1e-7), safeguarded
+         * by bisection of the bracket [lo, hi] */
         const double h = 1e-7 * (1.0 + fabs(x));
         const double dg = (GFUN(x + h) - g) / h;
         double xn = (dg > 0.0) ? x - g / dg : 0.5 * (lo + hi);
-        if (!(xn > lo && xn < hi))
+        if (!(xn > lo) || (hi_ok && !(xn < hi)))
             xn = 0.5 * (lo + hi);
         const double dx = fabs(xn - x);
         x = xn;
-        if (dx < 1e-13 * (1.0 + fabs(x)) || hi - lo < 1e-14 * (1.0 + fabs(x)))
+        if (dx < 1e-13 * (1.0 + fabs(x)) || (hi_ok && hi - lo < 1e-14 * (1.0 + fabs(x))))
             break;
     }
 #undef GFUN

@@ -48,7 +48,7 @@ struct ve_integrator {
     ve_root_fn g;
     void *user;
     int *root_dir;
-    int roots_allocated;   /* CVodeRootInit(max_roots) done for this CVODE block */
+    int roots_allocated;   /* root functions CVODE holds (0: none yet) for this block */
     int *root_info;
     ve_sun_msg cv_msg;         /* last message from CVODE's error handler */
     int rhs_fatal;             /* the user's f returned < 0 since the last step call */
@@ -81,16 +81,16 @@ static int rhs_tramp(sunrealtype t, N_Vector y, N_Vector ydot, void *data)
     return rc;
 }
 
-/* CVODE holds max_roots root functions once any were used (CVodeRootInit allocates
- * when the count changes; a sweep alternating 8 events and none would allocate twice
- * per run): the first nroots are the caller's, the rest constant +1 (never a root). */
+/* CVODE's root functions only grow (CVodeRootInit allocates whenever the count changes;
+ * a sweep alternating 8 events and none would allocate twice per run): the first nroots
+ * are the caller's, the rest of the allocated ones constant +1 (never a root). */
 static int root_tramp(sunrealtype t, N_Vector y, sunrealtype *gout, void *data)
 {
     ve_integrator *ig = (ve_integrator *)data;
     int rc = 0;
     if (ig->nroots > 0)
         rc = ig->g(t, N_VGetArrayPointer(y), gout, ig->user);
-    for (int i = ig->nroots; i < ig->max_roots; ++i)
+    for (int i = ig->nroots; i < ig->roots_allocated; ++i)
         gout[i] = 1.0;
     return rc;
 }
@@ -289,13 +289,13 @@ int ve_integrator_reset(ve_integrator *ig, ve_rhs_fn f, void *user, double t0,
     if (rc == VE_OK)
         rc = check_flag(ig, CVodeSetMaxStep(ig->cvode, ig->opt.max_step_s),
                         "CVodeSetMaxStep", err);
-    if (rc == VE_OK && nroots > 0 && !ig->roots_allocated) {
-        rc = check_flag(ig, CVodeRootInit(ig->cvode, ig->max_roots, root_tramp),
-                        "CVodeRootInit", err);
-        ig->roots_allocated = rc == VE_OK;
+    if (rc == VE_OK && nroots > ig->roots_allocated) {
+        rc = check_flag(ig, CVodeRootInit(ig->cvode, nroots, root_tramp), "CVodeRootInit",
+                        err);
+        ig->roots_allocated = rc == VE_OK ? nroots : 0;
     }
-    if (rc == VE_OK && ig->roots_allocated) {
-        for (int i = 0; i < ig->max_roots; ++i)
+    if (rc == VE_OK && ig->roots_allocated > 0) {
+        for (int i = 0; i < ig->roots_allocated; ++i)
             ig->root_dir[i] = root_dir && i < nroots ? root_dir[i] : 0;
         rc = check_flag(ig, CVodeSetRootDirection(ig->cvode, ig->root_dir),
                         "CVodeSetRootDirection", err);
