@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+
 #include "cli.h"
 #include "vtolesc/vtolesc.h"
 
@@ -37,6 +39,9 @@ static void usage(FILE *fp)
 
 int main(int argc, char **argv)
 {
+    /* GSL's default error handler aborts the process; the library checks every GSL
+     * status itself, so the program (not the library: it is process-wide) turns it off */
+    gsl_set_error_handler_off();
     if (argc < 2) {
         usage(stderr);
         return VE_EXIT_USAGE;
