@@ -30,6 +30,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vtolesc/fsutil.h"
+
 #include "aircraftyaml.h"
 #include "yamldoc.h"
 
@@ -1026,11 +1028,8 @@ static int read_overlay(ve_yd_doc *d, ve_aircraft_data *out, int depth, ve_error
     if (depth >= MAX_OVERLAY_DEPTH)
         return ve_yd_fail(err, &root, "base", VE_ERR_RANGE,
                           "overlays nest too deep (allowed: %d levels)", MAX_OVERLAY_DEPTH);
-    const char *slash = strrchr(d->name, '/');
-    if (base[0] != '/' && slash)
-        snprintf(path, sizeof path, "%.*s/%s", (int)(slash - d->name), d->name, base);
-    else
-        snprintf(path, sizeof path, "%s", base);
+    if (ve_path_relative_to(d->name, base, path, sizeof path) != 0)
+        return ve_yd_fail(err, &root, "base", VE_ERR_RANGE, "path too long");
     ve_error berr;
     ve_error_clear(&berr);
     if (load_depth(path, &a, depth + 1, &berr) != VE_OK)

@@ -22,6 +22,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vtolesc/fsutil.h"
+
 #include "nloptcheck.h"
 #include "yamldoc.h"
 
@@ -33,14 +35,16 @@ static const char *const TARGET_KEYS[] = {"case", "metric", "value", "tol", "tol
 static const char *const OP_NAMES[] = {"scale", "offset", "set", NULL};
 static const char *const ALGORITHMS[] = {"sbplx", "bobyqa", "cobyla", "neldermead", NULL};
 
-/* "dir of file" + "/" + rel, unless rel is absolute */
-static void resolve(const char *file, const char *rel, char *out, size_t size)
+/* m[key] (a path relative to the calibration file) into out; absent: out untouched */
+static int read_path(ve_yd_map *m, const char *key, unsigned flags, const char *file,
+                     char *out, size_t size, ve_error *err)
 {
-    const char *slash = strrchr(file, '/');
-    if (rel[0] != '/' && slash)
-        snprintf(out, size, "%.*s/%s", (int)(slash - file), file, rel);
-    else
-        snprintf(out, size, "%s", rel);
+    char rel[VE_SCN_PATH_LEN] = "";
+    int rc = ve_yd_get_string(m, key, flags, rel, sizeof rel, err);
+    if (rc == VE_OK && rel[0] && ve_path_relative_to(file, rel, out, size) != 0)
+        rc = ve_yd_fail(err, m, key, VE_ERR_RANGE, "path too long (allowed: %zu characters)",
+                        size - 1);
+    return rc;
 }
 
 static int read_param(ve_yd_seq *seq, size_t i, ve_calibration *cal, ve_error *err)
@@ -88,7 +92,8 @@ static int read_param(ve_yd_seq *seq, size_t i, ve_calibration *cal, ve_error *e
 static int find_case(ve_calibration *cal, ve_yd_map *m, const char *rel, ve_error *err)
 {
     char path[VE_SCN_PATH_LEN];
-    resolve(cal->name, rel, path, sizeof path);
+    if (ve_path_relative_to(cal->name, rel, path, sizeof path) != 0)
+        return ve_yd_fail(err, m, "case", VE_ERR_RANGE, "path too long");
     for (int k = 0; k < cal->ncase; ++k)
         if (strcmp(cal->case_path[k], path) == 0)
             return k;
@@ -175,7 +180,6 @@ int ve_calibration_load(const char *path, ve_calibration *cal, ve_error *err)
     ve_yd_doc d;
     ve_yd_map root;
     ve_yd_seq ps, ts;
-    char rel[VE_SCN_PATH_LEN];
     int alg = 0;
     int rc = ve_yd_open_file(&d, path, err);
     if (rc == VE_OK)
@@ -183,19 +187,11 @@ int ve_calibration_load(const char *path, ve_calibration *cal, ve_error *err)
     if (rc == VE_OK)
         rc = ve_yd_map_allow(&root, TOP_KEYS, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_string(&root, "base", VE_YD_REQUIRED, rel, sizeof rel, err);
+        rc = read_path(&root, "base", VE_YD_REQUIRED, path, cal->base, sizeof cal->base, err);
     if (rc == VE_OK)
-        resolve(path, rel, cal->base, sizeof cal->base);
-    rel[0] = '\0';
+        rc = read_path(&root, "output", 0, path, cal->output, sizeof cal->output, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_string(&root, "output", 0, rel, sizeof rel, err);
-    if (rc == VE_OK && rel[0])
-        resolve(path, rel, cal->output, sizeof cal->output);
-    rel[0] = '\0';
-    if (rc == VE_OK)
-        rc = ve_yd_get_string(&root, "report", 0, rel, sizeof rel, err);
-    if (rc == VE_OK && rel[0])
-        resolve(path, rel, cal->report, sizeof cal->report);
+        rc = read_path(&root, "report", 0, path, cal->report, sizeof cal->report, err);
     if (rc == VE_OK)
         rc = ve_yd_get_enum(&root, "algorithm", 0, ALGORITHMS, &alg, err);
     if (rc == VE_OK)

@@ -1,5 +1,5 @@
 /*
- * fsutil.c — mkdir -p (see vtolesc/fsutil.h).
+ * fsutil.c — relative paths and mkdir -p (see vtolesc/fsutil.h).
  * SPDX-License-Identifier: GPL-3.0-or-later
  */
 #define _POSIX_C_SOURCE 200809L
@@ -7,11 +7,23 @@
 #include "vtolesc/fsutil.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 
 #define FS_PATH 4096
+
+int ve_path_relative_to(const char *file, const char *rel, char *out, size_t size)
+{
+    const char *slash = strrchr(file, '/');
+    int w;
+    if (rel[0] != '/' && slash)
+        w = snprintf(out, size, "%.*s/%s", (int)(slash - file), file, rel);
+    else
+        w = snprintf(out, size, "%s", rel);
+    return w >= 0 && (size_t)w < size ? 0 : -1;
+}
 
 int ve_make_dirs(const char *dir)
 {

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vtolesc/fsutil.h"
 #include "vtolesc/timehistory.h"
 #include "aircraftyaml.h"
 #include "scenarioyaml.h"
@@ -79,9 +80,11 @@ static int read_failure(ve_yd_seq *seq, size_t i, ve_scenario *s, ve_error *err)
     ve_failure *f = &s->failures[s->nfail];
     ve_failure_init(f, (ve_failure_kind)kind);
     s->failure_line[s->nfail] = ve_yd_seq_line(seq, i);
-    rc = ve_yd_get_double(&fm, "onset_s", VE_YD_GE | VE_YD_LE, 0.0, 1e6, &f->onset_s, err);
+    rc = ve_yd_get_double(&fm, "onset_s", VE_YD_GE | VE_YD_LE, 0.0, VE_SCN_TIME_MAX_S,
+                          &f->onset_s, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&fm, "ramp_s", VE_YD_GE | VE_YD_LE, 0.0, 1e6, &f->ramp_s, err);
+        rc = ve_yd_get_double(&fm, "ramp_s", VE_YD_GE | VE_YD_LE, 0.0, VE_SCN_TIME_MAX_S,
+                              &f->ramp_s, err);
     if (rc == VE_OK)
         rc = ve_yd_get_double(&fm, "severity", VE_YD_GE | VE_YD_LE, 0.0, 1.0, &f->severity, err);
     const int sided = kind == VE_FAIL_WING_FAN_LOSS || kind == VE_FAIL_WING_HALF_LOSS;
@@ -115,7 +118,7 @@ static int read_failure(ve_yd_seq *seq, size_t i, ve_scenario *s, ve_error *err)
         f->engines = (int)e;
     }
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&fm, "spooldown_s", VE_YD_GE | VE_YD_LE, 0.0, 1e3,
+        rc = ve_yd_get_double(&fm, "spooldown_s", VE_YD_GE | VE_YD_LE, 0.0, VE_SCN_SPOOLDOWN_MAX_S,
                               &f->spooldown_s, err);
     if (rc == VE_OK && ve_yd_has(&fm, "aeroelastic_loss") &&
         kind != VE_FAIL_STABILATOR_HARDOVER && kind != VE_FAIL_AILERON_HARDOVER)
@@ -152,22 +155,25 @@ int ve_scenario_read_map(ve_yd_map *rootp, const char *name, ve_scenario *out,
     ve_trim_request *in = &s.initial;
     if (rc == VE_OK)
         rc = ve_yd_get_double(&im, "airspeed_kt", VE_YD_REQUIRED | VE_YD_GE | VE_YD_LE, 0.0,
-                              2000.0, &in->airspeed_kt, err);
+                              VE_SCN_AIRSPEED_MAX_KT, &in->airspeed_kt, err);
     if (rc == VE_OK)
         rc = ve_yd_get_double(&im, "altitude_ft", VE_YD_REQUIRED | VE_YD_GE | VE_YD_LE, 0.0,
-                              60000.0, &in->altitude_ft, err);
+                              VE_SCN_ALTITUDE_MAX_FT, &in->altitude_ft, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&im, "load_factor_g", VE_YD_GE | VE_YD_LE, -3.0, 12.0,
+        rc = ve_yd_get_double(&im, "load_factor_g", VE_YD_GE | VE_YD_LE,
+                              VE_SCN_LOAD_FACTOR_MIN_G, VE_SCN_LOAD_FACTOR_MAX_G,
                               &in->load_factor_g, err);
     double beta_deg = 0.0, pitch_deg = 0.0;
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&im, "sideslip_deg", VE_YD_GE | VE_YD_LE, -30.0, 30.0,
+        rc = ve_yd_get_double(&im, "sideslip_deg", VE_YD_GE | VE_YD_LE,
+                              -VE_SCN_SIDESLIP_MAX_DEG, VE_SCN_SIDESLIP_MAX_DEG,
                               &beta_deg, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&im, "pitch_deg", VE_YD_GE | VE_YD_LE, -28.0, 28.0, &pitch_deg,
-                              err);
+        rc = ve_yd_get_double(&im, "pitch_deg", VE_YD_GE | VE_YD_LE,
+                              -VE_SCN_PITCH_MAX_DEG, VE_SCN_PITCH_MAX_DEG, &pitch_deg, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&im, "ng_pct", VE_YD_GE | VE_YD_LE, 0.0, 130.0, &in->ng_pct, err);
+        rc = ve_yd_get_double(&im, "ng_pct", VE_YD_GE | VE_YD_LE, 0.0, VE_SCN_NG_MAX_PCT,
+                              &in->ng_pct, err);
     int mode = 0;
     if (rc == VE_OK)
         rc = ve_yd_get_enum(&im, "mode", 0, MODE_NAMES, &mode, err);
@@ -178,10 +184,10 @@ int ve_scenario_read_map(ve_yd_map *rootp, const char *name, ve_scenario *out,
         rc = ve_yd_map_done(&im, err);
     ve_metrics_config *mc = &s.metrics;
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&root, "duration_s", VE_YD_GT | VE_YD_LE, 0.0, 3600.0,
+        rc = ve_yd_get_double(&root, "duration_s", VE_YD_GT | VE_YD_LE, 0.0, VE_SCN_DURATION_MAX_S,
                               &mc->duration_s, err);
     if (rc == VE_OK)
-        rc = ve_yd_get_double(&root, "load_limit_g", VE_YD_GT | VE_YD_LE, 0.0, 100.0,
+        rc = ve_yd_get_double(&root, "load_limit_g", VE_YD_GT | VE_YD_LE, 0.0, VE_SCN_LOAD_LIMIT_MAX_G,
                               &mc->load_limit_g, err);
     if (rc == VE_OK && ve_yd_has(&root, "critical_times_s")) {
         ve_yd_seq cs;
@@ -276,27 +282,30 @@ int ve_scenario_check(const ve_scenario *s, const char *what, ve_error *err)
 {
     const char *w = what ? what : "scenario";
     const ve_trim_request *in = &s->initial;
-    if (!(in->airspeed_kt >= 0.0 && in->airspeed_kt <= 2000.0))
-        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.airspeed_kt = %g outside [0, 2000]",
-                            w, in->airspeed_kt);
-    if (!(in->altitude_ft >= 0.0 && in->altitude_ft <= 60000.0))
+    if (!(in->airspeed_kt >= 0.0 && in->airspeed_kt <= VE_SCN_AIRSPEED_MAX_KT))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.airspeed_kt = %g outside [0, %g]",
+                            w, in->airspeed_kt, VE_SCN_AIRSPEED_MAX_KT);
+    if (!(in->altitude_ft >= 0.0 && in->altitude_ft <= VE_SCN_ALTITUDE_MAX_FT))
         return ve_error_set(err, VE_ERR_RANGE,
-                            "%s: initial.altitude_ft = %g outside [0, 60000]", w,
-                            in->altitude_ft);
-    if (!(in->load_factor_g >= -3.0 && in->load_factor_g <= 12.0))
+                            "%s: initial.altitude_ft = %g outside [0, %g]", w,
+                            in->altitude_ft, VE_SCN_ALTITUDE_MAX_FT);
+    if (!(in->load_factor_g >= VE_SCN_LOAD_FACTOR_MIN_G &&
+          in->load_factor_g <= VE_SCN_LOAD_FACTOR_MAX_G))
         return ve_error_set(err, VE_ERR_RANGE,
-                            "%s: initial.load_factor_g = %g outside [-3, 12]", w,
-                            in->load_factor_g);
-    if (!(fabs(s->sideslip_rad) <= 30.0 * D2R))
+                            "%s: initial.load_factor_g = %g outside [%g, %g]", w,
+                            in->load_factor_g, VE_SCN_LOAD_FACTOR_MIN_G,
+                            VE_SCN_LOAD_FACTOR_MAX_G);
+    if (!(fabs(s->sideslip_rad) <= VE_SCN_SIDESLIP_MAX_DEG * D2R))
         return ve_error_set(err, VE_ERR_RANGE,
-                            "%s: initial.sideslip_deg = %g outside [-30, 30]", w,
-                            s->sideslip_rad * R2D);
-    if (!(fabs(in->pitch_rad) <= 28.0 * D2R))
-        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.pitch_deg = %g outside [-28, 28]",
-                            w, in->pitch_rad * R2D);
-    if (!(in->ng_pct >= 0.0 && in->ng_pct <= 130.0))
-        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.ng_pct = %g outside [0, 130]", w,
-                            in->ng_pct);
+                            "%s: initial.sideslip_deg = %g outside [-%g, %g]", w,
+                            s->sideslip_rad * R2D, VE_SCN_SIDESLIP_MAX_DEG,
+                            VE_SCN_SIDESLIP_MAX_DEG);
+    if (!(fabs(in->pitch_rad) <= VE_SCN_PITCH_MAX_DEG * D2R))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.pitch_deg = %g outside [-%g, %g]",
+                            w, in->pitch_rad * R2D, VE_SCN_PITCH_MAX_DEG, VE_SCN_PITCH_MAX_DEG);
+    if (!(in->ng_pct >= 0.0 && in->ng_pct <= VE_SCN_NG_MAX_PCT))
+        return ve_error_set(err, VE_ERR_RANGE, "%s: initial.ng_pct = %g outside [0, %g]", w,
+                            in->ng_pct, VE_SCN_NG_MAX_PCT);
     if (s->nfail < 0 || s->nfail > VE_MAX_FAILURES || s->nadj < 0 || s->nadj > VE_SCN_MAX_ADJ)
         return ve_error_set(err, VE_ERR_RANGE, "%s: %d failures, %d adjustments (allowed "
                             "0..%d, 0..%d)", w, s->nfail, s->nadj, VE_MAX_FAILURES,
@@ -307,18 +316,18 @@ int ve_scenario_check(const ve_scenario *s, const char *what, ve_error *err)
             return ve_error_set(err, VE_ERR_RANGE,
                                 "%s: failures[%d].onset_s = %g outside [0, duration_s = %g)",
                                 w, i, f->onset_s, s->metrics.duration_s);
-        if (!(f->ramp_s >= 0.0 && f->ramp_s <= 1e6))
+        if (!(f->ramp_s >= 0.0 && f->ramp_s <= VE_SCN_TIME_MAX_S))
             return ve_error_set(err, VE_ERR_RANGE,
-                                "%s: failures[%d].ramp_s = %g outside [0, 1e6]", w, i,
-                                f->ramp_s);
+                                "%s: failures[%d].ramp_s = %g outside [0, %g]", w, i,
+                                f->ramp_s, VE_SCN_TIME_MAX_S);
         if (!(f->severity >= 0.0 && f->severity <= 1.0))
             return ve_error_set(err, VE_ERR_RANGE,
                                 "%s: failures[%d].severity = %g outside [0, 1]", w, i,
                                 f->severity);
-        if (!(f->spooldown_s >= 0.0 && f->spooldown_s <= 1e3))
+        if (!(f->spooldown_s >= 0.0 && f->spooldown_s <= VE_SCN_SPOOLDOWN_MAX_S))
             return ve_error_set(err, VE_ERR_RANGE,
-                                "%s: failures[%d].spooldown_s = %g outside [0, 1000]", w, i,
-                                f->spooldown_s);
+                                "%s: failures[%d].spooldown_s = %g outside [0, %g]", w, i,
+                                f->spooldown_s, VE_SCN_SPOOLDOWN_MAX_S);
         if (!(f->loss < 1.0) || isnan(f->loss))
             return ve_error_set(err, VE_ERR_RANGE,
                                 "%s: failures[%d].aeroelastic_loss = %g outside [0, 1)", w, i,
@@ -389,11 +398,8 @@ int ve_scenario_load_aircraft(const ve_scenario *s, ve_aircraft_data *data, ve_e
     if (strcmp(s->aircraft, "default") == 0)
         return ve_aircraft_data_load(NULL, data, err);
     char path[2 * VE_SCN_PATH_LEN];
-    const char *slash = strrchr(s->name, '/');
-    if (s->aircraft[0] != '/' && slash)
-        snprintf(path, sizeof path, "%.*s/%s", (int)(slash - s->name), s->name, s->aircraft);
-    else
-        snprintf(path, sizeof path, "%s", s->aircraft);
+    if (ve_path_relative_to(s->name, s->aircraft, path, sizeof path) != 0)
+        return ve_error_set(err, VE_ERR_RANGE, "%s: aircraft: path too long", s->name);
     int rc = ve_aircraft_data_load(path, data, err);
     if (rc != VE_OK)
         ve_error_prefix(err, "%s: aircraft: ", s->name);

@@ -31,6 +31,7 @@
 #define _XOPEN_SOURCE 700         /* realpath, getcwd, PATH_MAX */
 
 #include "vtolesc/sweep.h"
+#include "vtolesc/fsutil.h"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
@@ -111,24 +112,26 @@ typedef struct field_def {
 } field_def;
 
 static const field_def SCN_FIELDS[] = {
-    {"initial.airspeed_kt", T_AIRSPEED, V_NUM, 0.0, 2000.0, 0, 0, NULL, 0, NULL},
-    {"initial.altitude_ft", T_ALTITUDE, V_NUM, 0.0, 60000.0, 0, 0, NULL, 0, NULL},
-    {"initial.load_factor_g", T_LOADF, V_NUM, -3.0, 12.0, 0, 0, NULL, 0, NULL},
-    {"initial.sideslip_deg", T_SIDESLIP, V_NUM, -30.0, 30.0, 0, 0, NULL, 0, NULL},
-    {"initial.pitch_deg", T_PITCH, V_NUM, -28.0, 28.0, 0, 0, NULL, 0, NULL},
-    {"initial.ng_pct", T_NG, V_NUM, 0.0, 130.0, 0, 0, NULL, 0, NULL},
+    {"initial.airspeed_kt", T_AIRSPEED, V_NUM, 0.0, VE_SCN_AIRSPEED_MAX_KT, 0, 0, NULL, 0, NULL},
+    {"initial.altitude_ft", T_ALTITUDE, V_NUM, 0.0, VE_SCN_ALTITUDE_MAX_FT, 0, 0, NULL, 0, NULL},
+    {"initial.load_factor_g", T_LOADF, V_NUM, VE_SCN_LOAD_FACTOR_MIN_G,
+     VE_SCN_LOAD_FACTOR_MAX_G, 0, 0, NULL, 0, NULL},
+    {"initial.sideslip_deg", T_SIDESLIP, V_NUM, -VE_SCN_SIDESLIP_MAX_DEG,
+     VE_SCN_SIDESLIP_MAX_DEG, 0, 0, NULL, 0, NULL},
+    {"initial.pitch_deg", T_PITCH, V_NUM, -VE_SCN_PITCH_MAX_DEG, VE_SCN_PITCH_MAX_DEG, 0, 0, NULL, 0, NULL},
+    {"initial.ng_pct", T_NG, V_NUM, 0.0, VE_SCN_NG_MAX_PCT, 0, 0, NULL, 0, NULL},
     {"initial.mode", T_MODE, V_ENUM, 0, 0, 0, 0, MODE_NAMES, 0, NULL},
-    {"duration_s", T_DURATION, V_NUM, 0.0, 3600.0, 1, 0, NULL, 0, NULL},
-    {"load_limit_g", T_LOADLIMIT, V_NUM, 0.0, 100.0, 1, 0, NULL, 0, NULL},
+    {"duration_s", T_DURATION, V_NUM, 0.0, VE_SCN_DURATION_MAX_S, 1, 0, NULL, 0, NULL},
+    {"load_limit_g", T_LOADLIMIT, V_NUM, 0.0, VE_SCN_LOAD_LIMIT_MAX_G, 1, 0, NULL, 0, NULL},
 };
 #define N_SCN_FIELDS (sizeof SCN_FIELDS / sizeof SCN_FIELDS[0])
 
 static const field_def FAIL_FIELDS[] = {
-    {"onset_s", T_F_ONSET, V_NUM, 0.0, 1e6, 0, 0, NULL, 0, NULL},
-    {"offset_s", T_F_OFFSET, V_NUM, -1e6, 1e6, 0, 0, NULL, 0, NULL},
-    {"ramp_s", T_F_RAMP, V_NUM, 0.0, 1e6, 0, 0, NULL, 0, NULL},
+    {"onset_s", T_F_ONSET, V_NUM, 0.0, VE_SCN_TIME_MAX_S, 0, 0, NULL, 0, NULL},
+    {"offset_s", T_F_OFFSET, V_NUM, -VE_SCN_TIME_MAX_S, VE_SCN_TIME_MAX_S, 0, 0, NULL, 0, NULL},
+    {"ramp_s", T_F_RAMP, V_NUM, 0.0, VE_SCN_TIME_MAX_S, 0, 0, NULL, 0, NULL},
     {"severity", T_F_SEVERITY, V_NUM, 0.0, 1.0, 0, 0, NULL, 0, NULL},
-    {"spooldown_s", T_F_SPOOLDOWN, V_NUM, 0.0, 1e3, 0, 0, NULL, KB(VE_FAIL_ENGINE_OUT),
+    {"spooldown_s", T_F_SPOOLDOWN, V_NUM, 0.0, VE_SCN_SPOOLDOWN_MAX_S, 0, 0, NULL, KB(VE_FAIL_ENGINE_OUT),
      "engine_out"},
     {"aeroelastic_loss", T_F_LOSS, V_NUM, 0.0, 1.0, 0, 1, NULL,
      KB(VE_FAIL_STABILATOR_HARDOVER) | KB(VE_FAIL_AILERON_HARDOVER),
@@ -295,16 +298,6 @@ static const char *stem_of(const char *path, char *buf, size_t size)
     memcpy(buf, b, n);
     buf[n] = '\0';
     return buf;
-}
-
-/* rel resolved against the directory of file (as the scenario loader does). */
-static void resolve_rel(const char *file, const char *rel, char *out, size_t size)
-{
-    const char *slash = strrchr(file, '/');
-    if (rel[0] != '/' && slash)
-        snprintf(out, size, "%.*s/%s", (int)(slash - file), file, rel);
-    else
-        snprintf(out, size, "%s", rel);
 }
 
 /* Make path absolute (realpath when it exists, else cwd + path). */
@@ -1175,8 +1168,8 @@ static int parse_doc(ve_yd_doc *d, const char *path, const char *const *extra,
         rc = ve_yd_get_string(&root, "base", 0, rel, sizeof rel, err);
         if (rc == VE_OK) {
             char joined[2 * VE_SCN_PATH_LEN];
-            resolve_rel(path, rel, joined, sizeof joined);
-            if (make_absolute(joined, sw->source, sizeof sw->source) != 0)
+            if (ve_path_relative_to(path, rel, joined, sizeof joined) != 0 ||
+                make_absolute(joined, sw->source, sizeof sw->source) != 0)
                 snprintf(sw->source, sizeof sw->source, "%s", rel);
             rc = ve_scenario_load(sw->source, &sw->base, err);
             if (rc != VE_OK)
@@ -1192,8 +1185,8 @@ static int parse_doc(ve_yd_doc *d, const char *path, const char *const *extra,
     /* the aircraft: absolute path, loaded once */
     if (rc == VE_OK && strcmp(sw->base.aircraft, "default") != 0) {
         char joined[2 * VE_SCN_PATH_LEN];
-        resolve_rel(sw->base.name, sw->base.aircraft, joined, sizeof joined);
-        if (make_absolute(joined, sw->base.aircraft, sizeof sw->base.aircraft) != 0)
+        if (ve_path_relative_to(sw->base.name, sw->base.aircraft, joined, sizeof joined) != 0 ||
+            make_absolute(joined, sw->base.aircraft, sizeof sw->base.aircraft) != 0)
             rc = ve_error_set(err, VE_ERR_RANGE, "%s: aircraft: path too long: %s",
                               sw->base.name, joined);
     }

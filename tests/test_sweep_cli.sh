@@ -79,12 +79,17 @@ expect_err "--resume" "existing output: says use --resume"
 expect_err "another output directory" "existing output: or another --out"
 
 # ---- kill -9 at random points, then --resume ---------------------------------------------
+# the kill times are random fractions (10-90 %) of this machine's time for the same run,
+# so they land mid-run however fast the machine is
+t0=$(date +%s%N)
+"$BIN" sweep "$TMP/small.yaml" --out "$TMP/timing" --threads 1 --chunk 2 --quiet
+run_ms=$(( ($(date +%s%N) - t0) / 1000000 ))
 midrun=0
 for k in 1 2 3 4 5; do
   d="$TMP/kill$k"
   "$BIN" sweep "$TMP/small.yaml" --out "$d" --threads 1 --chunk 2 --quiet &
   pid=$!
-  sleep "0.$(printf '%02d' $(( (RANDOM % 25) + 2 )))"
+  sleep "$(awk -v ms="$run_ms" -v f=$(( (RANDOM % 81) + 10 )) 'BEGIN { printf "%.3f", ms * f / 100000 }')"
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
   grep -q "^next_index 72$" "$d/checkpoint" 2>/dev/null || midrun=$((midrun + 1))
@@ -98,7 +103,7 @@ done
 # ---- Ctrl-C: exit 130 with the resume command, then resume -------------------------------
 "$BIN" sweep "$TMP/small.yaml" --out "$TMP/int" --threads 1 --chunk 1 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
 pid=$!
-sleep 0.1
+sleep "$(awk -v ms="$run_ms" 'BEGIN { printf "%.3f", ms * 0.5 / 1000 }')"
 kill -INT "$pid" 2>/dev/null
 wait "$pid"
 rc=$?

@@ -46,6 +46,19 @@ extern "C" {
 #endif
 
 #define VE_SCN_PATH_LEN 1024
+/* Allowed ranges of the scenario keys (closed; the one definition the file loader, the
+ * in-memory check ve_scenario_check and the sweep axes use). */
+#define VE_SCN_AIRSPEED_MAX_KT 2000.0
+#define VE_SCN_ALTITUDE_MAX_FT 60000.0
+#define VE_SCN_LOAD_FACTOR_MIN_G (-3.0)
+#define VE_SCN_LOAD_FACTOR_MAX_G 12.0
+#define VE_SCN_SIDESLIP_MAX_DEG 30.0  /* |sideslip_deg| */
+#define VE_SCN_PITCH_MAX_DEG 28.0     /* |pitch_deg| */
+#define VE_SCN_NG_MAX_PCT 130.0
+#define VE_SCN_DURATION_MAX_S 3600.0
+#define VE_SCN_LOAD_LIMIT_MAX_G 100.0
+#define VE_SCN_TIME_MAX_S 1e6         /* a failure's onset_s and ramp_s */
+#define VE_SCN_SPOOLDOWN_MAX_S 1e3
 #define VE_SCN_MAX_ADJ 32
 /* Default stop_load_g of a scenario: |n| at the c.g. at which the airframe has surely
  * broken up (more than twice the ultimate load, 1.5 x 9 g, of the design): the run ends

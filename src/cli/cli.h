@@ -19,6 +19,12 @@ int ve_cli_calibrate(int argc, char **argv);
  * integer in [lo, hi]" and returns -1. */
 int ve_cli_parse_long(const char *prog, const char *opt, const char *s, long lo, long hi,
                       long *out);
+/* Write path whole or not at all: write(f, ctx, err) into PATH.tmp, then rename; on any
+ * failure prints "PROG: PATH: why", removes the temporary file and returns -1. */
+#include <stdio.h>
+#include "vtolesc/error.h"
+typedef int (*ve_cli_writer_fn)(FILE *f, void *ctx, ve_error *err);
+int ve_cli_write_file(const char *prog, const char *path, ve_cli_writer_fn write, void *ctx);
 int ve_cli_worst(int argc, char **argv);
 
 /* Shared by cmd_sweep.c, cmd_table.c and sweep_mpi.c (the sweep driver's CLI side). */

@@ -60,34 +60,36 @@ static void print_eval(const ve_calibration *cal, const ve_cal_eval *ev, const c
     printf("objective %.6g\n", ev->objective);
 }
 
-/* Write via FILE.tmp + rename. */
+typedef struct cal_out {
+    const ve_calibration *cal;
+    const ve_cal_result *res;
+} cal_out;
+
+static int write_overlay(FILE *f, void *ctx, ve_error *err)
+{
+    const cal_out *o = (const cal_out *)ctx;
+    return ve_calibration_write_overlay(o->cal, o->res, f, err);
+}
+
+static int write_report(FILE *f, void *ctx, ve_error *err)
+{
+    const cal_out *o = (const cal_out *)ctx;
+    return ve_calibration_write_report(o->cal, o->res, f, err);
+}
+
+/* Via FILE.tmp + rename, so a failed run never leaves a half-written default aircraft;
+ * the report may go to stdout ("-"). */
 static int write_atomic(const char *path, const ve_calibration *cal, const ve_cal_result *res,
                         int report)
 {
-    char tmp[VE_SCN_PATH_LEN + 8];
-    ve_error err;
-    ve_error_clear(&err);
-    if (strcmp(path, "-") == 0)
-        return ve_calibration_write_report(cal, res, stdout, &err) == VE_OK ? 0 : -1;
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        fprintf(stderr, "vtolesc calibrate: cannot open '%s' for writing: %s\n", tmp,
-                strerror(errno));
-        return -1;
+    cal_out o = {cal, res};
+    if (report && strcmp(path, "-") == 0) {
+        ve_error err;
+        ve_error_clear(&err);
+        return write_report(stdout, &o, &err) == VE_OK ? 0 : -1;
     }
-    int rc = report ? ve_calibration_write_report(cal, res, f, &err)
-                    : ve_calibration_write_overlay(cal, res, f, &err);
-    if (fclose(f) != 0 && rc == VE_OK)
-        rc = ve_error_set(&err, VE_ERR_IO, "close failed: %s", strerror(errno));
-    if (rc == VE_OK && rename(tmp, path) != 0)
-        rc = ve_error_set(&err, VE_ERR_IO, "rename to '%s' failed: %s", path, strerror(errno));
-    if (rc != VE_OK) {
-        fprintf(stderr, "vtolesc calibrate: %s: %s\n", path, err.msg);
-        remove(tmp);
-        return -1;
-    }
-    return 0;
+    return ve_cli_write_file("vtolesc calibrate", path, report ? write_report : write_overlay,
+                             &o);
 }
 
 int ve_cli_calibrate(int argc, char **argv)

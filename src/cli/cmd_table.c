@@ -33,6 +33,7 @@
 
 #include "../yamldoc.h"
 #include "cli.h"
+#include "vtolesc/fsutil.h"
 #include "vtolesc/vtolesc.h"
 #include "vtolesc/sweeprun.h"
 
@@ -121,19 +122,6 @@ static void table_usage(FILE *fp)
             "130 interrupted (continue with --resume).\n");
 }
 
-/* "dir/of/FILE" + rel, unless rel is absolute. */
-static int rel_path(const char *file, const char *rel, char *out, size_t n)
-{
-    const char *slash = strrchr(file, '/');
-    const size_t dl = (rel[0] == '/' || !slash) ? 0 : (size_t)(slash - file) + 1;
-    const size_t rl = strlen(rel);
-    if (dl + rl + 1 > n)
-        return -1;
-    memcpy(out, file, dl);
-    memcpy(out + dl, rel, rl + 1);
-    return 0;
-}
-
 static int keys_of(const ve_yd_map *m, char (*keys)[T_STR], int max)
 {
     char list[8192];
@@ -183,7 +171,7 @@ static int parse_table(const char *path, tsweep *sws, int *nsw, tfig *figs, int 
         snprintf(s->key, sizeof s->key, "%s", keys[i]);
         char rel[PATH_MAX];
         rc = ve_yd_get_string(&sm, keys[i], VE_YD_REQUIRED, rel, sizeof rel, err);
-        if (rc == VE_OK && rel_path(path, rel, s->path, sizeof s->path) != 0)
+        if (rc == VE_OK && ve_path_relative_to(path, rel, s->path, sizeof s->path) != 0)
             rc = ve_yd_fail(err, &sm, keys[i], VE_ERR_RANGE, "path too long");
         if (rc == VE_OK) {
             rc = ve_sweep_load(s->path, &s->sw, err);

@@ -62,36 +62,33 @@ typedef struct wctx {
     const char *status;
 } wctx;
 
+typedef struct wfile {
+    what_t what;
+    const wctx *c;
+} wfile;
+
+static int write_what(FILE *f, void *ctx, ve_error *err)
+{
+    const wfile *w = (const wfile *)ctx;
+    const wctx *c = w->c;
+    switch (w->what) {
+    case W_RANKING: return ve_worst_write_ranking(c->w, c->res, f, err);
+    case W_HISTORY: return ve_worst_write_history(c->w, c->res, f, err);
+    case W_SCENARIO: return ve_worst_write_scenario(c->w, c->res, f, err);
+    case W_METRICS: return ve_metrics_write_json(c->m, c->status, f, err);
+    }
+    return VE_ERR_ARG;
+}
+
 static int write_file(const char *dir, const char *name, what_t what, const wctx *c)
 {
-    char path[4096], tmp[4200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    ve_error err;
-    ve_error_clear(&err);
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        fprintf(stderr, "vtolesc worst: cannot open '%s' for writing: %s\n", tmp,
-                strerror(errno));
+    char path[4096];
+    if (snprintf(path, sizeof path, "%s/%s", dir, name) >= (int)sizeof path) {
+        fprintf(stderr, "vtolesc worst: %s/%s: path too long\n", dir, name);
         return -1;
     }
-    int rc = VE_OK;
-    switch (what) {
-    case W_RANKING: rc = ve_worst_write_ranking(c->w, c->res, f, &err); break;
-    case W_HISTORY: rc = ve_worst_write_history(c->w, c->res, f, &err); break;
-    case W_SCENARIO: rc = ve_worst_write_scenario(c->w, c->res, f, &err); break;
-    case W_METRICS: rc = ve_metrics_write_json(c->m, c->status, f, &err); break;
-    }
-    if (fclose(f) != 0 && rc == VE_OK)
-        rc = ve_error_set(&err, VE_ERR_IO, "close failed: %s", strerror(errno));
-    if (rc == VE_OK && rename(tmp, path) != 0)
-        rc = ve_error_set(&err, VE_ERR_IO, "rename failed: %s", strerror(errno));
-    if (rc != VE_OK) {
-        fprintf(stderr, "vtolesc worst: %s: %s\n", path, err.msg);
-        remove(tmp);
-        return -1;
-    }
-    return 0;
+    wfile w = {what, c};
+    return ve_cli_write_file("vtolesc worst", path, write_what, &w);
 }
 
 int ve_cli_worst(int argc, char **argv)
